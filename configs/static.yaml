@@ -1,0 +1,19 @@
+# Static walking preset (the paper's slow gait).
+#
+# The centre of mass stays above the support polygon at every instant, so the walk
+# is statically stable and can be paused anywhere.
+#   half period 2.0 s        = one step: double support + single support
+#   double:single = 2:3      -> double_support_ratio 0.4 (0.8 s double, 1.2 s single)
+#   8 steps of 0.25 m, sole centres 0.18 m apart, swing sole lifted 5 cm
+#   stance-foot vertical moment left free (no yaw-moment constraint)
+# Keys not listed keep their defaults; `armswing walk --help` lists every key.
+gait:
+  type: static
+  steps: 8
+  step_length: 0.25        # m
+  step_width: 0.18         # m
+  half_period: 2.0         # s
+  double_support_ratio: 0.4
+  swing_height: 0.05       # m
+control:
+  foot_moment: free

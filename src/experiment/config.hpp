@@ -1,0 +1,113 @@
+// Run configuration: every key a user may set, its type, range, default and meaning.
+// YAML files hold nested maps (gait: {steps: 8}); `--set gait.steps=8` overrides a key.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/human_model.hpp"
+
+namespace armswing::experiment {
+
+// Bad user input: the message names the key, the value and what is allowed.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// How the stance foot's vertical reaction moment is treated in single support.
+enum class FootMomentMode { Free, Zero, Limit };
+
+// A complete, validated run configuration (SI units).
+struct Config {
+  // body.height (m), body.mass (kg), body.sex (male|female).
+  model::BodyParams body;
+
+  // gait.* keys.
+  struct Gait {
+    // gait.type: "static" or "dynamic".
+    std::string type = "static";
+    // gait.steps: number of swing phases (the last one closes the stance).
+    int steps = 8;
+    // gait.step_length: forward advance per step, m.
+    double step_length = 0.3;
+    // gait.step_width: lateral distance between the sole centres, m.
+    double step_width = 0.18;
+    // gait.half_period: double + single support of one step, s.
+    double half_period = 2.0;
+    // gait.double_support_ratio: fraction of the half period in double support.
+    double double_support_ratio = 0.4;
+    // gait.swing_height: peak swing-sole lift, m.
+    double swing_height = 0.05;
+    // gait.stand_time: quiet standing before the first step, s.
+    double stand_time = 1.0;
+    // gait.rest_time: quiet standing after the last step, s.
+    double rest_time = 1.0;
+    // gait.leg_extension: hip-ankle distance over straight leg length while walking (knees bent).
+    double leg_extension = 0.92;
+  } gait;
+
+  // ground.* keys.
+  struct Ground {
+    // ground.friction: Coulomb friction coefficient of the floor.
+    double friction = 1.0;
+    // ground.patch_friction: friction of a floor patch; negative = no patch.
+    double patch_friction = -1.0;
+    // ground.patch_start: x of the patch's near edge, m.
+    double patch_start = 1.0;
+    // ground.patch_length: patch extent along x, m.
+    double patch_length = 0.5;
+  } ground;
+
+  // sim.* keys.
+  struct Sim {
+    // sim.timestep: physics and control period, s.
+    double timestep = 0.001;
+  } sim;
+
+  // control.* keys.
+  struct Control {
+    // control.foot_moment: free | zero | limit.
+    FootMomentMode foot_moment = FootMomentMode::Free;
+    // control.foot_moment_limit: |m_z| bound for `limit`, N*m.
+    double foot_moment_limit = 5.0;
+    // control.task_kp: task stiffness, 1/s^2.
+    double task_kp = 400.0;
+    // control.task_kd: task damping, 1/s.
+    double task_kd = 40.0;
+    // control.posture_kp: posture stiffness, 1/s^2.
+    double posture_kp = 25.0;
+    // control.posture_kd: posture damping, 1/s.
+    double posture_kd = 10.0;
+  } control;
+};
+
+// Loads a YAML file (may be empty: "" means defaults only), then applies `key=value` overrides
+// in order. Throws ConfigError for a missing/unparsable file, an unknown key (with a "did you
+// mean"), a wrong type, an out-of-range value or an inconsistent combination.
+Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides);
+
+// Applies one `key=value` override to `config` and re-validates; throws ConfigError.
+void applyOverride(Config& config, const std::string& key_equals_value);
+
+// The config as a YAML document (nested maps, every key), which loadConfig reads back identically.
+std::string toYaml(const Config& config);
+
+// One line per key: name, type, default, allowed range, unit and meaning (for --help).
+std::string configKeysHelp();
+
+// All key names, dotted ("gait.steps"), in registry order.
+std::vector<std::string> configKeyNames();
+
+// Checks a Config built in code (e.g. a parameter sweep): every key's range and the relations
+// between keys, exactly as loadConfig does; throws ConfigError.
+void validateConfig(const Config& config);
+
+// True when every key has exactly the same value in a and b (no tolerance; every field is a key).
+bool operator==(const Config& a, const Config& b);
+
+// "free" | "zero" | "limit".
+std::string toString(FootMomentMode mode);
+
+}  // namespace armswing::experiment

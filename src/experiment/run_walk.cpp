@@ -1,0 +1,201 @@
+#include "experiment/run_walk.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <unistd.h>
+
+#include "experiment/walk_session.hpp"
+
+namespace armswing::experiment {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// Sum of squares accumulated tick by tick, for RMS values.
+struct Rms {
+  double sum = 0.0;
+  long count = 0;
+  void add(double x) { sum += x * x, ++count; }
+  double value() const { return count ? std::sqrt(sum / count) : 0.0; }
+};
+
+const char* supportName(gait::Support s) {
+  switch (s) {
+    case gait::Support::Left: return "left";
+    case gait::Support::Right: return "right";
+    default: return "double";
+  }
+}
+
+// The CSV header; writeRow() prints the columns in this order.
+const char* kHeader =
+    "time,support,step,com_x,com_y,com_z,com_ref_x,com_ref_y,zmp_ref_x,zmp_ref_y,"
+    "foot_l_x,foot_l_y,foot_l_z,foot_r_x,foot_r_y,foot_r_z,foot_l_yaw,foot_r_yaw,pelvis_z,"
+    "shoulder_flex_l,shoulder_flex_r,hip_flex_l,hip_flex_r,"
+    "moment_z_l,moment_z_r,moment_z_pred_l,moment_z_pred_r,moment_z_free_l,moment_z_free_r,"
+    "force_z_l,force_z_r,force_z_pred_l,force_z_pred_r,cop_l_x,cop_l_y,cop_r_x,cop_r_y,"
+    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,saturated\n";
+
+void writeRow(std::FILE* f, const TickRecord& r) {
+  const wbc::ControlResult& c = *r.control;
+  std::fprintf(f,
+               "%.4f,%s,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
+               "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f,%.5f,%.6f,"
+               "%.4f,%.4f,%.4f,%.4f,"
+               "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,"
+               "%.3f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f,%.5f,"
+               "%.6f,%.6f,%.5f,%.5f,%.5f,%d\n",
+               r.time, supportName(r.support), r.step_index, r.p_W_com.x(), r.p_W_com.y(), r.p_W_com.z(),
+               r.p_W_com_ref.x(), r.p_W_com_ref.y(), r.p_W_zmp_ref.x(), r.p_W_zmp_ref.y(), r.p_W_sole[0].x(),
+               r.p_W_sole[0].y(), r.p_W_sole[0].z(), r.p_W_sole[1].x(), r.p_W_sole[1].y(), r.p_W_sole[1].z(),
+               r.yaw_foot[0] * kRadToDeg, r.yaw_foot[1] * kRadToDeg, r.z_W_pelvis, r.shoulder_flex[0] * kRadToDeg,
+               r.shoulder_flex[1] * kRadToDeg, r.hip_flex[0] * kRadToDeg, r.hip_flex[1] * kRadToDeg,
+               r.wrench_meas[0].m_W_sole.z(), r.wrench_meas[1].m_W_sole.z(), r.wrench_pred[0][5], r.wrench_pred[1][5],
+               r.wrench_meas[0].m_z_free, r.wrench_meas[1].m_z_free, r.wrench_meas[0].f_W.z(),
+               r.wrench_meas[1].f_W.z(), r.wrench_pred[0][2], r.wrench_pred[1][2], r.wrench_meas[0].p_W_cop.x(),
+               r.wrench_meas[0].p_W_cop.y(), r.wrench_meas[1].p_W_cop.x(), r.wrench_meas[1].p_W_cop.y(), c.err_com,
+               c.err_swing_pos, c.err_pelvis_ori * kRadToDeg, c.err_torso_ori * kRadToDeg,
+               c.err_head_ori * kRadToDeg, c.saturated);
+}
+
+// A fresh staging directory beside `out_dir`.
+fs::path makeStaging(const fs::path& out_dir) {
+  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  const std::string stem = "." + out_dir.filename().string() + ".partial-";
+  for (int i = 0; i < 1000; ++i) {
+    fs::path p = parent / (stem + std::to_string(::getpid()) + "-" + std::to_string(i));
+    if (fs::create_directory(p, ec)) return p;
+  }
+  throw std::runtime_error("cannot create a staging directory in '" + parent.string() + "': " + ec.message());
+}
+
+// Moves a finished staging directory to `out_dir`, replacing an earlier run directory there.
+void publish(const fs::path& staging, const fs::path& out_dir) {
+  if (fs::exists(out_dir)) {
+    const bool empty = fs::is_directory(out_dir) && fs::is_empty(out_dir);
+    if (!empty && !fs::exists(out_dir / "summary.json")) {
+      throw std::runtime_error("--out '" + out_dir.string() +
+                               "' exists and is not an armswing run directory; choose another path");
+    }
+    fs::remove_all(out_dir);
+  }
+  fs::rename(staging, out_dir);
+}
+
+}  // namespace
+
+std::string toJson(const RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["status"] = s.status;
+  j["reason"] = s.reason;
+  j["fell"] = s.fell;
+  j["fall_time"] = s.fell ? nlohmann::ordered_json(s.fall_time) : nlohmann::ordered_json(nullptr);
+  j["steps_completed"] = s.steps_completed;
+  j["steps_planned"] = s.steps_planned;
+  j["distance"] = s.distance;
+  j["planned_distance"] = s.planned_distance;
+  j["rms_error"] = {{"com_m", s.rms_com},
+                    {"swing_foot_m", s.rms_swing_foot},
+                    {"pelvis_ori_deg", s.rms_pelvis_ori},
+                    {"chest_ori_deg", s.rms_chest_ori},
+                    {"head_ori_deg", s.rms_head_ori}};
+  j["peak_torque_Nm"] = s.peak_torque;
+  j["saturated_ticks"] = s.saturated_ticks;
+  j["sim_time"] = s.sim_time;
+  j["wall_time"] = s.wall_time;
+  j["mujoco_warnings"] = s.warnings;
+  return j.dump(2) + "\n";
+}
+
+RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  sim::takeMujocoWarnings();
+  WalkSession session(config);
+  const fs::path staging = makeStaging(out_dir);
+  RunSummary s;
+  try {
+    {
+      std::ofstream cfg(staging / "config.yaml");
+      cfg << toYaml(config);
+      if (!cfg) throw std::runtime_error("cannot write '" + (staging / "config.yaml").string() + "'");
+    }
+    std::FILE* csv = std::fopen((staging / "timeseries.csv").c_str(), "w");
+    if (!csv) throw std::runtime_error("cannot write '" + (staging / "timeseries.csv").string() + "'");
+    std::fputs(kHeader, csv);
+
+    const int nu = session.world().model()->nu;
+    std::vector<double> peak(nu, 0.0);
+    Rms com, swing, pelvis, chest, head;
+    const double dt = config.sim.timestep;
+    const long log_every = std::max(1L, std::lround(0.01 / dt));
+    long ticks = 0;
+    int last_percent = -1;
+    SessionStatus st = SessionStatus::Running;
+    while (st == SessionStatus::Running) {
+      st = session.tick();
+      if (st == SessionStatus::Failed) break;
+      const TickRecord& r = session.record();
+      const wbc::ControlResult& c = *r.control;
+      com.add(c.err_com);
+      if (r.support != gait::Support::Double) swing.add(c.err_swing_pos);
+      pelvis.add(c.err_pelvis_ori * kRadToDeg);
+      chest.add(c.err_torso_ori * kRadToDeg);
+      head.add(c.err_head_ori * kRadToDeg);
+      for (int i = 0; i < nu; ++i) peak[i] = std::max(peak[i], std::abs(c.tau[i]));
+      if (c.saturated > 0) ++s.saturated_ticks;
+      if (ticks % log_every == 0) writeRow(csv, r);
+      ++ticks;
+      if (progress) {
+        const int percent = static_cast<int>(100.0 * r.time / session.endTime());
+        if (percent != last_percent) {
+          std::fprintf(stderr, "\r  walking: t = %6.2f / %.2f s (%3d%%)", r.time, session.endTime(), percent);
+          last_percent = percent;
+        }
+      }
+    }
+    if (progress) std::fprintf(stderr, "\n");
+    if (std::fclose(csv) != 0) throw std::runtime_error("error writing timeseries.csv (disk full?)");
+
+    const mjData* d = session.world().data();
+    s.status = st == SessionStatus::Finished ? "finished" : st == SessionStatus::Fell ? "fell" : "failed";
+    s.reason = session.reason();
+    s.fell = st == SessionStatus::Fell;
+    s.fall_time = d->time;
+    s.steps_completed = session.stepsCompleted();
+    s.steps_planned = config.gait.steps;
+    s.distance = session.robot().p_W_com().x() - session.comStart().x();
+    s.planned_distance = session.plan().plannedDistance();
+    s.rms_com = com.value();
+    s.rms_swing_foot = swing.value();
+    s.rms_pelvis_ori = pelvis.value();
+    s.rms_chest_ori = chest.value();
+    s.rms_head_ori = head.value();
+    for (int i = 0; i < nu; ++i) s.peak_torque[session.human().joints[i].name] = peak[i];
+    s.sim_time = d->time;
+    s.warnings = sim::takeMujocoWarnings();
+    s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    {
+      std::ofstream js(staging / "summary.json");
+      js << toJson(s);
+      if (!js) throw std::runtime_error("error writing summary.json (disk full?)");
+    }
+    publish(staging, out_dir);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  return s;
+}
+
+}  // namespace armswing::experiment

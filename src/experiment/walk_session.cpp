@@ -1,0 +1,182 @@
+#include "experiment/walk_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "experiment/standing_pose.hpp"
+
+namespace armswing::experiment {
+
+namespace {
+
+// gait/ and wbc/ each name the contact schedule; they agree by value.
+wbc::Support toWbc(gait::Support s) {
+  switch (s) {
+    case gait::Support::Left: return wbc::Support::Left;
+    case gait::Support::Right: return wbc::Support::Right;
+    default: return wbc::Support::Double;
+  }
+}
+
+// qpos address of a named joint; throws if the model lacks it.
+int jointQposAddress(const mjModel* m, const char* name) {
+  const int id = mj_name2id(m, mjOBJ_JOINT, name);
+  if (id < 0) throw sim::MujocoError(std::string("model has no joint '") + name + "'");
+  return m->jnt_qposadr[id];
+}
+
+// Yaw of a rotation about W z, rad.
+double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+// The gait parameters a config asks for, given where the feet and COM start.
+gait::GaitParams gaitParams(const Config& c, const Eigen::Vector3d& p_L, const Eigen::Vector3d& p_R,
+                            const Eigen::Vector3d& p_com) {
+  gait::GaitParams g;
+  g.type = c.gait.type == "dynamic" ? gait::GaitType::Dynamic : gait::GaitType::Static;
+  g.steps = c.gait.steps;
+  g.step_length = c.gait.step_length;
+  g.step_width = c.gait.step_width;
+  g.half_period = c.gait.half_period;
+  g.double_support_ratio = c.gait.double_support_ratio;
+  g.swing_height = c.gait.swing_height;
+  g.stand_time = c.gait.stand_time;
+  g.rest_time = c.gait.rest_time;
+  g.com_height = p_com.z();
+  g.p_W_soleL0 = p_L;
+  g.p_W_soleR0 = p_R;
+  g.p_W_com0 = p_com.head<2>();
+  return g;
+}
+
+}  // namespace
+
+WalkSession::WalkSession(const Config& config) : config_(config), human_(model::buildHumanModel(config.body)) {
+  namespace names = armswing::model::names;
+  world_ = std::make_unique<sim::World>(sim::loadModelFromString(human_.mjcf),
+                                        sim::WorldOptions{config.ground.friction, config.sim.timestep});
+  const mjModel* m = world_->model();
+  mjData* d = world_->data();
+
+  // Quiet standing: feet at ±width/2, knees bent to the configured leg extension.
+  z_pelvis_ref_ = human_.ankle_height_m + config.gait.leg_extension * human_.leg_length_m;
+  StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
+                        Eigen::Vector3d(0, -0.5 * config.gait.step_width, 0), z_pelvis_ref_};
+  for (int i = 0; i < m->nu; ++i) d->qpos[7 + i] = human_.joints[i].nominal_rad;
+  const double residual = solveStandingPose(m, d, target);
+  if (residual > 1e-6) {
+    throw ConfigError("gait.leg_extension: value '" + std::to_string(config.gait.leg_extension) +
+                      "' gives no standing pose with feet " + std::to_string(config.gait.step_width) +
+                      " m apart (residual " + std::to_string(residual) + "); allowed: a smaller extension or width");
+  }
+  mju_zero(d->qvel, m->nv);
+  mj_forward(m, d);
+
+  robot_ = std::make_unique<robot::RobotView>(m);
+  robot_->update(d->qpos, d->qvel);
+  const std::array<int, 2>& soles = world_->soleSites();
+  plan_ = std::make_unique<gait::GaitPlan>(
+      gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com()));
+  com_start_ = robot_->p_W_com().head<2>();
+  end_time_ = plan_->duration();
+
+  wbc::FrameIds ids{{soles[0], soles[1]},
+                    mj_name2id(m, mjOBJ_BODY, names::kPelvis),
+                    mj_name2id(m, mjOBJ_BODY, names::kTorso),
+                    mj_name2id(m, mjOBJ_BODY, names::kHead)};
+  Eigen::VectorXd q_nominal(m->nu), torque_limit(m->nu);
+  for (int i = 0; i < m->nu; ++i) {
+    q_nominal[i] = d->qpos[7 + i];
+    torque_limit[i] = human_.joints[i].torque_limit_Nm;
+  }
+  const wbc::Gains gains{config.control.task_kp, config.control.task_kd, config.control.posture_kp,
+                         config.control.posture_kd};
+  controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, ids, q_nominal, torque_limit, gains);
+  wbc::FootMomentPolicy policy;
+  policy.limited = config.control.foot_moment != FootMomentMode::Free;
+  policy.limit_Nm = config.control.foot_moment == FootMomentMode::Limit ? config.control.foot_moment_limit : 0.0;
+  controller_->setFootMomentPolicy(policy);
+
+  // Orientation targets: the upright starting orientation.
+  ref_.R_W_pelvis = robot_->R_W_body(ids.pelvis);
+  ref_.R_W_torso = robot_->R_W_body(ids.torso);
+  ref_.R_W_head = robot_->R_W_body(ids.head);
+  ref_.z_W_pelvis = robot_->p_W_body(ids.pelvis).z();
+  ref_.R_W_swing = Eigen::Matrix3d::Identity();
+
+  qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
+  qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
+  foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
+}
+
+WalkSession::~WalkSession() = default;
+
+SessionStatus WalkSession::tick() {
+  if (status_ != SessionStatus::Running) return status_;
+  mjData* d = world_->data();
+  const double t = d->time;
+  robot_->update(d->qpos, d->qvel);
+  if (!Eigen::Map<const Eigen::VectorXd>(d->qpos, world_->model()->nq).allFinite() ||
+      !Eigen::Map<const Eigen::VectorXd>(d->qvel, world_->model()->nv).allFinite()) {
+    status_ = SessionStatus::Failed;
+    reason_ = "non-finite state at t = " + std::to_string(t) + " s";
+    return status_;
+  }
+
+  plan_->sample(t, sample_);
+  ref_.support = toWbc(sample_.support);
+  ref_.p_W_com = sample_.p_W_com;
+  ref_.v_W_com = sample_.v_W_com;
+  ref_.a_W_com = sample_.a_W_com;
+  ref_.p_W_swing = sample_.p_W_swing;
+  ref_.v_W_swing = sample_.v_W_swing;
+  ref_.a_W_swing = sample_.a_W_swing;
+  {
+    // Load share in double support: where the COM reference lies between the two soles.
+    const Eigen::Vector2d pL = sample_.p_W_soleL.head<2>(), pR = sample_.p_W_soleR.head<2>();
+    const Eigen::Vector2d LR = pL - pR;
+    ref_.load_share_left = std::clamp((sample_.p_W_com - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
+  }
+  const wbc::ControlResult& res = controller_->compute(ref_);
+  if (res.status != wbc::ControlStatus::Ok) {
+    status_ = SessionStatus::Failed;
+    static const char* kWhy[] = {"ok", "singular contact space (Λ_c or Φ)", "singular task inertia (Λ*)",
+                                 "non-finite torque"};
+    reason_ = std::string(kWhy[static_cast<int>(res.status)]) + " at t = " + std::to_string(t) + " s";
+    return status_;
+  }
+
+  // Record the pre-step state.
+  TickRecord& r = record_;
+  r.time = t;
+  r.support = sample_.support;
+  r.step_index = sample_.step_index;
+  r.p_W_com = robot_->p_W_com();
+  r.p_W_com_ref = sample_.p_W_com;
+  r.p_W_zmp_ref = sample_.p_W_zmp;
+  for (int f = 0; f < 2; ++f) {
+    r.p_W_sole[f] = robot_->p_W_site(world_->soleSites()[f]);
+    r.yaw_foot[f] = yawOf(robot_->R_W_body(foot_body_[f]));
+    r.shoulder_flex[f] = d->qpos[qadr_shoulder_[f]];
+    r.hip_flex[f] = d->qpos[qadr_hip_[f]];
+    r.wrench_pred[f] = res.wrench_pred[f];
+  }
+  r.z_W_pelvis = d->qpos[2];
+  r.control = &res;
+
+  world_->step(res.tau);
+  r.wrench_meas = world_->measureFeet();
+
+  for (const gait::Footstep& fs : plan_->footsteps()) {
+    if (fs.index == steps_completed_ + 1 && d->time >= fs.t_touchdown) steps_completed_ = fs.index;
+  }
+  const sim::FallCheck fall = world_->checkFall(z_pelvis_ref_);
+  if (fall.fell) {
+    status_ = SessionStatus::Fell;
+    reason_ = fall.reason + " at t = " + std::to_string(d->time) + " s";
+  } else if (d->time >= end_time_) {
+    status_ = SessionStatus::Finished;
+  }
+  return status_;
+}
+
+}  // namespace armswing::experiment

@@ -1,0 +1,103 @@
+// One walk: the model built from the config, the world, the gait plan and the controller, stepped
+// tick by tick. Each tick produces a TickRecord (the quantities a log row holds). The session
+// owns everything; tick() does not allocate.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "experiment/config.hpp"
+#include "gait/gait_plan.hpp"
+#include "model/human_model.hpp"
+#include "robot/robot_view.hpp"
+#include "sim/world.hpp"
+#include "wbc/controller.hpp"
+
+namespace armswing::experiment {
+
+// How a session ended (or that it is still running).
+enum class SessionStatus { Running, Finished, Fell, Failed };
+
+// Everything measured or commanded at one tick (state before the physics step), SI units, W.
+struct TickRecord {
+  // Simulation time, s.
+  double time = 0.0;
+  // Contact schedule and step index (gait/ semantics).
+  gait::Support support = gait::Support::Double;
+  int step_index = 0;
+  // Whole-body COM (m) and its horizontal reference (m).
+  Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();
+  Eigen::Vector2d p_W_com_ref = Eigen::Vector2d::Zero();
+  // Reference ZMP, m.
+  Eigen::Vector2d p_W_zmp_ref = Eigen::Vector2d::Zero();
+  // Sole centres [left, right], m; and foot yaw angles about W z, rad.
+  std::array<Eigen::Vector3d, 2> p_W_sole{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<double, 2> yaw_foot{0.0, 0.0};
+  // Pelvis (hip-joint midpoint) height, m.
+  double z_W_pelvis = 0.0;
+  // Shoulder and hip flexion [left, right], rad, forward positive.
+  std::array<double, 2> shoulder_flex{0.0, 0.0}, hip_flex{0.0, 0.0};
+  // Measured ground wrench on each foot (sim/ §6).
+  std::array<sim::FootWrench, 2> wrench_meas;
+  // Predicted wrench (controller, eq. 3) on each foot.
+  std::array<Eigen::Matrix<double, 6, 1>, 2> wrench_pred;
+  // The controller's result (torques, errors, m_z).
+  const wbc::ControlResult* control = nullptr;
+};
+
+// A walk in progress.
+class WalkSession {
+ public:
+  // Builds model, world, plan and controller from a validated config. Throws ConfigError for
+  // combinations only detectable here, MujocoError if MuJoCo rejects the model.
+  explicit WalkSession(const Config& config);
+  ~WalkSession();
+
+  // Advances one control tick + physics step; fills the record. Returns the status after it.
+  SessionStatus tick();
+
+  // The record of the last tick.
+  const TickRecord& record() const { return record_; }
+  // Running, or how it ended.
+  SessionStatus status() const { return status_; }
+  // Why it fell or failed (empty otherwise).
+  const std::string& reason() const { return reason_; }
+  // Time at which the walk ends, s.
+  double endTime() const { return end_time_; }
+  // Number of steps whose touchdown has passed.
+  int stepsCompleted() const { return steps_completed_; }
+
+  // The parts, for viewers, tests and reports.
+  const Config& config() const { return config_; }
+  const model::HumanModel& human() const { return human_; }
+  const gait::GaitPlan& plan() const { return *plan_; }
+  sim::World& world() { return *world_; }
+  wbc::WholeBodyController& controller() { return *controller_; }
+  const robot::RobotView& robot() const { return *robot_; }
+  // Horizontal COM at the start, m.
+  const Eigen::Vector2d& comStart() const { return com_start_; }
+
+ private:
+  Config config_;
+  model::HumanModel human_;
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<robot::RobotView> robot_;
+  std::unique_ptr<gait::GaitPlan> plan_;
+  std::unique_ptr<wbc::WholeBodyController> controller_;
+  wbc::TaskReference ref_;
+  gait::GaitSample sample_;
+  TickRecord record_;
+  SessionStatus status_ = SessionStatus::Running;
+  std::string reason_;
+  double end_time_ = 0.0;
+  double z_pelvis_ref_ = 0.0;
+  int steps_completed_ = 0;
+  Eigen::Vector2d com_start_ = Eigen::Vector2d::Zero();
+  std::array<int, 2> qadr_shoulder_{}, qadr_hip_{};
+  std::array<int, 2> foot_body_{};
+};
+
+}  // namespace armswing::experiment

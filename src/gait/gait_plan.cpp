@@ -1,0 +1,236 @@
+// Walking plan: validation, footsteps, timeline, swing trajectories and the COM reference.
+#include "gait/gait_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "gait/profiles.hpp"
+#include "gait/zmp_preview.hpp"
+
+namespace armswing::gait {
+
+namespace {
+
+// Upper bound on the stored COM samples (dynamic gait), to catch absurd plan_dt / durations.
+constexpr double kMaxSamples = 1e7;
+
+// Throws std::invalid_argument "key = value is out of range (allowed: range)" unless ok.
+void require(bool ok, const char* key, double value, const char* allowed) {
+  if (ok) return;
+  std::ostringstream message;
+  message << key << " = " << value << " is out of range (allowed: " << allowed << ")";
+  throw std::invalid_argument(message.str());
+}
+
+// Throws std::invalid_argument unless every coordinate of v is finite.
+void requireFinite(const Eigen::Ref<const Eigen::VectorXd>& v, const char* key) {
+  if (v.allFinite()) return;
+  throw std::invalid_argument(std::string(key) + " must be finite");
+}
+
+// Checks every parameter; the message names the config key, the value and the allowed range.
+void validate(const GaitParams& p) {
+  require(p.steps >= 2, "gait.steps", p.steps, "integer >= 2");
+  require(p.step_length >= 0.0 && std::isfinite(p.step_length), "gait.step_length",
+          p.step_length, ">= 0 m");
+  require(p.step_width > 0.0 && std::isfinite(p.step_width), "gait.step_width", p.step_width,
+          "> 0 m");
+  require(p.half_period > 0.0 && std::isfinite(p.half_period), "gait.half_period",
+          p.half_period, "> 0 s");
+  require(p.double_support_ratio > 0.0 && p.double_support_ratio < 1.0,
+          "gait.double_support_ratio", p.double_support_ratio, "(0, 1), exclusive");
+  require(p.swing_height >= 0.0 && std::isfinite(p.swing_height), "gait.swing_height",
+          p.swing_height, ">= 0 m");
+  require(p.com_height > 0.0 && std::isfinite(p.com_height), "gait.com_height", p.com_height,
+          "> 0 m");
+  require(p.stand_time >= 0.0 && std::isfinite(p.stand_time), "gait.stand_time", p.stand_time,
+          ">= 0 s");
+  require(p.rest_time >= 0.0 && std::isfinite(p.rest_time), "gait.rest_time", p.rest_time,
+          ">= 0 s");
+  require(p.plan_dt > 0.0 && std::isfinite(p.plan_dt), "gait.plan_dt", p.plan_dt, "> 0 s");
+  require(p.preview_time >= 0.0 && std::isfinite(p.preview_time), "gait.preview_time",
+          p.preview_time, ">= 0 s");
+  requireFinite(p.p_W_soleL0, "gait.p_W_soleL0");
+  requireFinite(p.p_W_soleR0, "gait.p_W_soleR0");
+  requireFinite(p.p_W_com0, "gait.p_W_com0");
+}
+
+}  // namespace
+
+GaitPlan::GaitPlan(const GaitParams& params) : params_(params) {
+  validate(params_);
+  const GaitParams& p = params_;
+  ds_time_ = p.double_support_ratio * p.half_period;
+  ss_time_ = p.half_period - ds_time_;
+  duration_ = p.stand_time + p.steps * p.half_period + ds_time_ + p.rest_time;
+
+  // Footsteps: placements at x0 + k * step_length, the last one beside the stance foot; each
+  // foot keeps its side at +-step_width/2 about the initial midline and its initial sole z.
+  const double x0_m = 0.5 * (p.p_W_soleL0.x() + p.p_W_soleR0.x());
+  const double y_mid_m = 0.5 * (p.p_W_soleL0.y() + p.p_W_soleR0.y());
+  Eigen::Vector3d p_W_soleL = p.p_W_soleL0;
+  Eigen::Vector3d p_W_soleR = p.p_W_soleR0;
+  p_W_support_.push_back(p.p_W_com0);
+  for (int k = 1; k <= p.steps; ++k) {
+    const bool left = p.right_foot_first ? (k % 2 == 0) : (k % 2 == 1);
+    const int advance = k < p.steps ? k : p.steps - 1;
+    Eigen::Vector3d& p_W_swing = left ? p_W_soleL : p_W_soleR;
+    const Eigen::Vector3d& p_W_stance = left ? p_W_soleR : p_W_soleL;
+    p_W_liftoff_.push_back(p_W_swing);
+    p_W_stance_.push_back(p_W_stance);
+    p_W_support_.push_back(p_W_stance.head<2>());
+    const Eigen::Vector3d p_W_land(x0_m + advance * p.step_length,
+                                   y_mid_m + (left ? 0.5 : -0.5) * p.step_width,
+                                   left ? p.p_W_soleL0.z() : p.p_W_soleR0.z());
+    const double t_liftoff = p.stand_time + (k - 1) * p.half_period + ds_time_;
+    footsteps_.push_back({k, left, p_W_land, t_liftoff, t_liftoff + ss_time_});
+    p_W_swing = p_W_land;
+  }
+  p_W_support_.push_back(0.5 * (p_W_soleL + p_W_soleR).head<2>());
+
+  if (p.type != GaitType::Dynamic) return;
+
+  // Dynamic: run the ZMP preview controller from rest at p_W_com0 over the whole plan.
+  const double n_real = std::ceil(duration_ / p.plan_dt - 1e-9) + 1.0;
+  require(n_real <= kMaxSamples, "gait.plan_dt", p.plan_dt,
+          "> 0 s and large enough for at most 1e7 samples over the plan");
+  const int n_samples = static_cast<int>(n_real);
+  const int n_preview = static_cast<int>(std::lround(p.preview_time / p.plan_dt));
+  const ZmpPreview preview(p.com_height, p.plan_dt, n_preview);
+  std::vector<double> zmp_x_m, zmp_y_m;
+  zmp_x_m.reserve(static_cast<std::size_t>(n_samples + n_preview));
+  zmp_y_m.reserve(static_cast<std::size_t>(n_samples + n_preview));
+  for (int k = 0; k < n_samples + n_preview; ++k) {
+    const Eigen::Vector2d p_W_zmp = zmpReference(phaseAt(std::min(k * p.plan_dt, duration_)));
+    zmp_x_m.push_back(p_W_zmp.x());
+    zmp_y_m.push_back(p_W_zmp.y());
+  }
+  const std::vector<Eigen::Vector3d> x_states = preview.run(p.p_W_com0.x(), zmp_x_m, n_samples);
+  const std::vector<Eigen::Vector3d> y_states = preview.run(p.p_W_com0.y(), zmp_y_m, n_samples);
+  com_p_.resize(static_cast<std::size_t>(n_samples));
+  com_v_.resize(static_cast<std::size_t>(n_samples));
+  com_a_.resize(static_cast<std::size_t>(n_samples));
+  for (std::size_t k = 0; k < com_p_.size(); ++k) {
+    com_p_[k] = {x_states[k](0), y_states[k](0)};
+    com_v_[k] = {x_states[k](1), y_states[k](1)};
+    com_a_[k] = {x_states[k](2), y_states[k](2)};
+  }
+}
+
+GaitPlan::Phase GaitPlan::phaseAt(double t) const noexcept {
+  const GaitParams& p = params_;
+  if (t < p.stand_time) return {0, false, false, 0.0};
+  const double t_walk = t - p.stand_time;
+  if (t_walk < p.steps * p.half_period) {
+    const int k = std::clamp(static_cast<int>(t_walk / p.half_period), 0, p.steps - 1) + 1;
+    const double t_in_step = t_walk - (k - 1) * p.half_period;
+    if (t_in_step < ds_time_) return {k, true, false, std::max(t_in_step, 0.0) / ds_time_};
+    return {k, false, true, std::min((t_in_step - ds_time_) / ss_time_, 1.0)};
+  }
+  const double t_final = t_walk - p.steps * p.half_period;
+  if (t_final < ds_time_) return {p.steps + 1, true, false, t_final / ds_time_};
+  return {p.steps + 1, false, false, 0.0};
+}
+
+Eigen::Vector2d GaitPlan::zmpReference(const Phase& phase) const noexcept {
+  const Eigen::Vector2d& p_W_to = p_W_support_[static_cast<std::size_t>(phase.index)];
+  if (!phase.blending) return p_W_to;
+  const Eigen::Vector2d& p_W_from = p_W_support_[static_cast<std::size_t>(phase.index - 1)];
+  return p_W_from + phase.tau * (p_W_to - p_W_from);
+}
+
+void GaitPlan::staticCom(const Phase& phase, GaitSample& out) const noexcept {
+  const Eigen::Vector2d& p_W_to = p_W_support_[static_cast<std::size_t>(phase.index)];
+  out.p_W_com = p_W_to;
+  out.v_W_com.setZero();
+  out.a_W_com.setZero();
+  if (!phase.blending) return;
+  const Eigen::Vector2d delta_W = p_W_to - p_W_support_[static_cast<std::size_t>(phase.index - 1)];
+  const Profile s = minJerk(phase.tau);
+  out.p_W_com = p_W_to - (1.0 - s.value) * delta_W;
+  out.v_W_com = delta_W * (s.d_dtau / ds_time_);
+  out.a_W_com = delta_W * (s.d2_dtau2 / (ds_time_ * ds_time_));
+}
+
+void GaitPlan::dynamicCom(double t, GaitSample& out) const noexcept {
+  // Between samples the jerk is constant (that is the discrete model), so position is cubic,
+  // velocity quadratic and acceleration linear, each consistent with the others.
+  const double dt = params_.plan_dt;
+  const int last = static_cast<int>(com_p_.size()) - 2;
+  const int k = std::clamp(static_cast<int>(t / dt), 0, last);
+  const auto i = static_cast<std::size_t>(k);
+  const double tau = t - k * dt;
+  const Eigen::Vector2d jerk = (com_a_[i + 1] - com_a_[i]) / dt;
+  out.p_W_com = com_p_[i] + tau * com_v_[i] + (tau * tau / 2.0) * com_a_[i] +
+                (tau * tau * tau / 6.0) * jerk;
+  out.v_W_com = com_v_[i] + tau * com_a_[i] + (tau * tau / 2.0) * jerk;
+  out.a_W_com = com_a_[i] + tau * jerk;
+}
+
+void GaitPlan::sample(double t, GaitSample& out) const noexcept {
+  const bool beyond_end = t > duration_;
+  const double t_s = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, duration_);
+  const Phase phase = phaseAt(t_s);
+  const int steps = params_.steps;
+  out.step_index = phase.index;
+  out.support = Support::Double;
+  out.v_W_swing.setZero();
+  out.a_W_swing.setZero();
+
+  // Feet: standing on the initial soles, walking on step k's soles, resting on the final ones.
+  if (phase.index == 0) {
+    out.p_W_soleL = params_.p_W_soleL0;
+    out.p_W_soleR = params_.p_W_soleR0;
+    out.p_W_swing = p_W_liftoff_.front();
+  } else {
+    const bool resting = phase.index > steps;
+    const auto i = static_cast<std::size_t>(resting ? steps - 1 : phase.index - 1);
+    const Footstep& step = footsteps_[i];
+    const Eigen::Vector3d& p_W_stance = p_W_stance_[i];
+    out.p_W_swing = resting ? step.p_W_sole : p_W_liftoff_[i];
+    if (phase.single) {
+      out.support = step.left ? Support::Right : Support::Left;
+      const Eigen::Vector3d delta_W = step.p_W_sole - p_W_liftoff_[i];
+      const Profile s = minJerk(phase.tau);
+      const Profile b = swingBump(phase.tau);
+      const double h = params_.swing_height;
+      const double ss = ss_time_;
+      out.p_W_swing = p_W_liftoff_[i] + s.value * delta_W;
+      out.p_W_swing.z() += h * b.value;
+      out.v_W_swing = delta_W * (s.d_dtau / ss);
+      out.v_W_swing.z() += h * b.d_dtau / ss;
+      out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
+      out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
+    }
+    out.p_W_soleL = step.left ? out.p_W_swing : p_W_stance;
+    out.p_W_soleR = step.left ? p_W_stance : out.p_W_swing;
+  }
+
+  // COM and ZMP references.
+  if (params_.type == GaitType::Dynamic) {
+    dynamicCom(t_s, out);
+    out.p_W_zmp = zmpReference(phase);
+  } else {
+    staticCom(phase, out);
+    out.p_W_zmp = out.p_W_com;
+  }
+  if (beyond_end) {
+    out.v_W_com.setZero();
+    out.a_W_com.setZero();
+  }
+}
+
+double GaitPlan::duration() const noexcept { return duration_; }
+
+double GaitPlan::plannedDistance() const noexcept {
+  return p_W_support_.back().x() - params_.p_W_com0.x();
+}
+
+const std::vector<Footstep>& GaitPlan::footsteps() const noexcept { return footsteps_; }
+
+const GaitParams& GaitPlan::params() const noexcept { return params_; }
+
+}  // namespace armswing::gait

@@ -1,0 +1,143 @@
+// Walking plan: footsteps, timing, COM reference (static shift or ZMP preview) and swing-foot
+// trajectories. Pure Eigen; no MuJoCo. World frame W: x forward, y left, z up, SI units.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace armswing::gait {
+
+// Which feet are on the ground: both, or only the named stance foot.
+enum class Support { Double, Left, Right };
+
+// Static: COM moves foot to foot in double support. Dynamic: ZMP preview-control COM.
+enum class GaitType { Static, Dynamic };
+
+// Everything that defines a walk.
+struct GaitParams {
+  // Static or dynamic COM reference.
+  GaitType type = GaitType::Static;
+  // Number of swing phases; the last one is a closing step that brings the feet side by side.
+  int steps = 8;
+  // Forward advance of each foot placement over the previous one, m.
+  double step_length = 0.3;
+  // Lateral distance between the two feet's sole centres, m.
+  double step_width = 0.18;
+  // One step: double support plus single support, s.
+  double half_period = 2.0;
+  // Fraction of half_period spent in double support (0..1).
+  double double_support_ratio = 0.4;
+  // Peak lift of the swing sole above its start/end height, m.
+  double swing_height = 0.05;
+  // COM height used by the ZMP cart-table model, m.
+  double com_height = 0.9;
+  // Quiet standing before the first step, s.
+  double stand_time = 1.0;
+  // Quiet standing after the last step, s.
+  double rest_time = 1.0;
+  // Sampling period of the precomputed COM trajectory (also the preview-control period), s.
+  double plan_dt = 0.005;
+  // Preview horizon of the ZMP controller, s.
+  double preview_time = 1.6;
+  // Initial sole-centre positions of the left and right foot, W, m.
+  Eigen::Vector3d p_W_soleL0{0.0, 0.09, 0.0};
+  Eigen::Vector3d p_W_soleR0{0.0, -0.09, 0.0};
+  // Initial horizontal COM, W, m (usually the midpoint of the feet).
+  Eigen::Vector2d p_W_com0{0.0, 0.0};
+  // True: the right foot swings first.
+  bool right_foot_first = true;
+};
+
+// One planned foot placement.
+struct Footstep {
+  // 1-based step index.
+  int index;
+  // True if the left foot is the one placed (swing foot of this step).
+  bool left;
+  // Sole-centre position at landing, W, m.
+  Eigen::Vector3d p_W_sole;
+  // Start and end of this step's swing (single support), s.
+  double t_liftoff;
+  double t_touchdown;
+};
+
+// The plan evaluated at one instant. Plain data; filling it does not allocate.
+struct GaitSample {
+  // Contact schedule at t.
+  Support support = Support::Double;
+  // 0 before the first step, k during step k (its double and single support), steps+1 at rest.
+  int step_index = 0;
+  // Horizontal COM reference: position (m), velocity (m/s), acceleration (m/s^2), W.
+  Eigen::Vector2d p_W_com = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v_W_com = Eigen::Vector2d::Zero();
+  Eigen::Vector2d a_W_com = Eigen::Vector2d::Zero();
+  // Reference ZMP, W, m (dynamic walking; for static walking the COM reference).
+  Eigen::Vector2d p_W_zmp = Eigen::Vector2d::Zero();
+  // Swing sole-centre reference (valid in single support), W: m, m/s, m/s^2.
+  Eigen::Vector3d p_W_swing = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_W_swing = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_W_swing = Eigen::Vector3d::Zero();
+  // Where each sole should be now (stance feet: their placement; swing foot: p_W_swing), W, m.
+  Eigen::Vector3d p_W_soleL = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_W_soleR = Eigen::Vector3d::Zero();
+};
+
+// A precomputed walk. Build once (allocates), then sample every tick (does not allocate).
+class GaitPlan {
+ public:
+  // Builds the plan; throws std::invalid_argument naming the bad parameter.
+  explicit GaitPlan(const GaitParams& params);
+
+  // Evaluates the plan at time t (s). t < 0 is quiet standing; t > duration() is rest.
+  void sample(double t, GaitSample& out) const noexcept;
+
+  // Total planned time: stand, all steps, final double support and rest, s.
+  double duration() const noexcept;
+
+  // Planned forward travel of the COM from start to rest, m.
+  double plannedDistance() const noexcept;
+
+  // The footsteps, in order.
+  const std::vector<Footstep>& footsteps() const noexcept;
+
+  // The parameters the plan was built from.
+  const GaitParams& params() const noexcept;
+
+ private:
+  // Where an instant falls in the timeline.
+  struct Phase {
+    // Step index (0 standing, k during step k, steps+1 final double support and rest); also the
+    // index of the support point the COM/ZMP rests on or blends towards.
+    int index;
+    // True in a double-support phase that blends from support point index-1 to index.
+    bool blending;
+    // True in single support (swing) of step index.
+    bool single;
+    // Fraction of the current double- or single-support phase, 0..1 (0 otherwise).
+    double tau;
+  };
+  // The phase at time t (s), 0 <= t <= duration().
+  Phase phaseAt(double t) const noexcept;
+  // Reference ZMP (linear blends between support points), W, m.
+  Eigen::Vector2d zmpReference(const Phase& phase) const noexcept;
+  // Static-gait COM (min-jerk blends between support points): position, velocity, acceleration.
+  void staticCom(const Phase& phase, GaitSample& out) const noexcept;
+  // Dynamic-gait COM at t (s) from the stored samples (exact constant-jerk interpolation).
+  void dynamicCom(double t, GaitSample& out) const noexcept;
+
+  GaitParams params_;
+  std::vector<Footstep> footsteps_;
+  // Per step k (stored at k-1): sole of the stance foot, and of the swing foot before liftoff, W, m.
+  std::vector<Eigen::Vector3d> p_W_stance_, p_W_liftoff_;
+  // Support point i = 0..steps+1: initial COM, step k's stance sole centre, final feet midpoint.
+  // The COM (static) and ZMP (dynamic) rest on these and blend between them in double support.
+  std::vector<Eigen::Vector2d> p_W_support_;
+  // Double- and single-support durations of one step, s.
+  double ds_time_ = 0.0;
+  double ss_time_ = 0.0;
+  // Dynamic gait: horizontal COM samples every plan_dt: position, velocity, acceleration, W.
+  std::vector<Eigen::Vector2d> com_p_, com_v_, com_a_;
+  double duration_ = 0.0;
+};
+
+}  // namespace armswing::gait

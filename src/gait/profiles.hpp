@@ -1,0 +1,33 @@
+// Smooth 0..1 time profiles used by the gait plan: the min-jerk blend and the swing-height bump.
+// Each returns the value and its first two derivatives with respect to the phase tau in [0, 1].
+#pragma once
+
+namespace armswing::gait {
+
+// A profile value and its first and second derivatives with respect to tau.
+struct Profile {
+  double value;
+  double d_dtau;
+  double d2_dtau2;
+};
+
+// Min-jerk blend s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5: 0 -> 1 with zero velocity and
+// acceleration at both ends. tau is clamped to [0, 1].
+inline Profile minJerk(double tau) noexcept {
+  const double t = tau < 0.0 ? 0.0 : (tau > 1.0 ? 1.0 : tau);
+  const double t2 = t * t;
+  const double t3 = t2 * t;
+  return {t3 * (10.0 - 15.0 * t + 6.0 * t2), 30.0 * t2 * (1.0 - 2.0 * t + t2),
+          60.0 * t * (1.0 - 3.0 * t + 2.0 * t2)};
+}
+
+// Swing bump b(tau) = 64 tau^3 (1 - tau)^3: peak 1 at tau = 0.5, zero value, velocity and
+// acceleration at both ends. tau is clamped to [0, 1].
+inline Profile swingBump(double tau) noexcept {
+  const double t = tau < 0.0 ? 0.0 : (tau > 1.0 ? 1.0 : tau);
+  const double u = 1.0 - t;
+  return {64.0 * t * t * t * u * u * u, 192.0 * t * t * u * u * (1.0 - 2.0 * t),
+          384.0 * t * u * (1.0 - 5.0 * t + 5.0 * t * t)};
+}
+
+}  // namespace armswing::gait

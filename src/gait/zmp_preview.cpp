@@ -1,0 +1,114 @@
+// ZMP preview control: Riccati solution, gains and the closed-loop run over a reference.
+#include "gait/zmp_preview.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace armswing::gait {
+
+namespace {
+
+// Gravity used by the cart-table model, m/s^2.
+constexpr double kGravity_mps2 = 9.81;
+// Riccati iteration stops when the largest change is below this fraction of the largest entry.
+constexpr double kRiccatiRelTol = 1e-12;
+// Riccati iteration cap.
+constexpr int kRiccatiMaxIterations = 1000000;
+
+}  // namespace
+
+ZmpPreview::ZmpPreview(double com_height_m, double dt_s, int preview_samples, double q_e,
+                       double r) {
+  if (!(com_height_m > 0.0) || !(dt_s > 0.0) || preview_samples < 0 || !(q_e > 0.0) ||
+      !(r > 0.0)) {
+    throw std::invalid_argument("ZmpPreview: need com_height > 0, dt > 0, preview_samples >= 0, "
+                                "q_e > 0 and r > 0");
+  }
+  const double dt = dt_s;
+  a_ << 1.0, dt, dt * dt / 2.0, 0.0, 1.0, dt, 0.0, 0.0, 1.0;
+  b_ << dt * dt * dt / 6.0, dt * dt / 2.0, dt;
+  c_ << 1.0, 0.0, -com_height_m / kGravity_mps2;
+
+  // Augmented (error, state increment) system: [e; dx](k+1) = At [e; dx](k) + Bt du(k).
+  Eigen::Matrix4d a_t = Eigen::Matrix4d::Zero();
+  a_t(0, 0) = 1.0;
+  a_t.block<1, 3>(0, 1) = c_ * a_;
+  a_t.block<3, 3>(1, 1) = a_;
+  Eigen::Vector4d b_t;
+  b_t(0) = (c_ * b_)(0);
+  b_t.tail<3>() = b_;
+  Eigen::Matrix4d q_t = Eigen::Matrix4d::Zero();
+  q_t(0, 0) = q_e;
+
+  // Discrete algebraic Riccati equation by fixed-point iteration.
+  Eigen::Matrix4d p = q_t;
+  bool converged = false;
+  for (int i = 1; i <= kRiccatiMaxIterations; ++i) {
+    const double s = r + b_t.dot(p * b_t);
+    const Eigen::RowVector4d pb_t_a = b_t.transpose() * p * a_t;
+    Eigen::Matrix4d p_next = q_t + a_t.transpose() * p * a_t - pb_t_a.transpose() * pb_t_a / s;
+    p_next = 0.5 * (p_next + p_next.transpose()).eval();
+    const double change = (p_next - p).cwiseAbs().maxCoeff();
+    p = p_next;
+    if (!std::isfinite(change)) break;
+    if (change <= kRiccatiRelTol * p.cwiseAbs().maxCoeff()) {
+      riccati_iterations_ = i;
+      converged = true;
+      break;
+    }
+  }
+  if (!converged) {
+    throw std::runtime_error("ZmpPreview: Riccati iteration did not converge within " +
+                             std::to_string(kRiccatiMaxIterations) + " iterations");
+  }
+
+  // Feedback gains K = [Gi, Gx] and the closed-loop matrix.
+  const double s = r + b_t.dot(p * b_t);
+  const Eigen::RowVector4d k = b_t.transpose() * p * a_t / s;
+  g_i_ = k(0);
+  g_x_ = k.tail<3>();
+  const Eigen::Matrix4d a_c = a_t - b_t * k;
+
+  // Preview gains: Gd(1) = -Gi, X(1) = -Ac^T P I, Gd(j) = Bt^T X(j-1) / s, X(j) = Ac^T X(j-1).
+  g_d_.assign(static_cast<std::size_t>(preview_samples), 0.0);
+  Eigen::Vector4d x = -a_c.transpose() * p * Eigen::Vector4d::UnitX();
+  for (int j = 0; j < preview_samples; ++j) {
+    if (j == 0) {
+      g_d_[0] = -g_i_;
+    } else {
+      g_d_[static_cast<std::size_t>(j)] = b_t.dot(x) / s;
+      x = (a_c.transpose() * x).eval();
+    }
+  }
+}
+
+std::vector<Eigen::Vector3d> ZmpPreview::run(double x0_m, const std::vector<double>& zmp_ref_m,
+                                             int n_samples) const {
+  std::vector<Eigen::Vector3d> states;
+  if (n_samples <= 0) return states;
+  states.reserve(static_cast<std::size_t>(n_samples));
+  // Work relative to the start so that "at rest at x0" is the controller's zero state.
+  const auto ref = [&](long k) {
+    if (zmp_ref_m.empty()) return 0.0;
+    const auto last = static_cast<long>(zmp_ref_m.size()) - 1;
+    return zmp_ref_m[static_cast<std::size_t>(std::min(k, last))] - x0_m;
+  };
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  double error_sum = 0.0;
+  for (long k = 0; k < n_samples; ++k) {
+    states.push_back(x + Eigen::Vector3d(x0_m, 0.0, 0.0));
+    error_sum += (c_ * x)(0) - ref(k);
+    double preview = 0.0;
+    for (std::size_t j = 0; j < g_d_.size(); ++j) {
+      preview += g_d_[j] * ref(k + static_cast<long>(j) + 1);
+    }
+    const double jerk = -g_i_ * error_sum - (g_x_ * x)(0) - preview;
+    x = (a_ * x + b_ * jerk).eval();
+  }
+  return states;
+}
+
+}  // namespace armswing::gait

@@ -1,0 +1,403 @@
+// The human body generator: de Leva 1996 anthropometry -> a 15-body, 26-hinge MJCF model.
+//
+// Frames (world, and every body at the zero pose): x forward, y left, z up. Every body's frame is
+// aligned with the world at the zero pose (upright, arms hanging, feet flat, toes forward), so
+// hinge axes below are world directions at the zero pose.
+//
+// Sign conventions (positive rotation about the listed axis, right-hand rule):
+//   hip_flex, shoulder_flex, elbow   about -y : segment swings forward (elbow: forearm forward/up)
+//   knee                             about +y : knee flexion (shank goes back)
+//   ankle_flex                       about -y : dorsiflexion (toes up)
+//   lumbar_flex, neck_flex           about +y : bending forward
+//   hip_add, shoulder_add, ankle_inv about -x (left) / +x (right) : toward the midline
+//                                    (adduction; inversion = sole turns toward the midline)
+//   hip_rot, shoulder_rot            about -z (left) / +z (right) : internal rotation
+//   lumbar_bend, neck_bend           about -x : leaning to the left (rotating +z about +x gives -y)
+//   lumbar_rot, neck_rot             about +z : turning to the left
+#include "model/human_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace armswing::model {
+namespace {
+
+// One row of de Leva's Table 4 (lengths of the reference subject, fractions dimensionless).
+struct DeLevaRow {
+  double length_m;
+  double mass_frac;
+  double com_frac;
+  double r_sag;
+  double r_trans;
+  double r_long;
+};
+
+// Reference subject statures of de Leva's table, m.
+constexpr double kRefHeightMale = 1.741;
+constexpr double kRefHeightFemale = 1.735;
+// Reference subject of the torque limits, kg and m.
+constexpr double kTorqueRefMass = 73.0;
+constexpr double kTorqueRefHeight = 1.75;
+// Geometry ratios relative to stature (from the 1.75 m reference: hips 0.17 m, shoulders 0.36 m).
+constexpr double kAnkleHeightPerHeight = 0.039;
+constexpr double kHipWidthPerHeight = 0.17 / 1.75;
+constexpr double kShoulderWidthPerHeight = 0.36 / 1.75;
+constexpr double kFootWidthPerLength = 0.38;
+// Ankle joint position along the foot, fraction of the foot length from the heel.
+constexpr double kAnkleFromHeel = 0.25;
+
+// Degrees to radians.
+constexpr double deg(double d) { return d * std::numbers::pi / 180.0; }
+
+// Splits one CSV line at commas (no quoting in this table).
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) out.push_back(cell);
+  return out;
+}
+
+// Parses a number from a CSV cell, naming the file and line on failure.
+double parseNumber(const std::string& cell, const std::string& path, int line_no) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(cell, &used);
+    if (used != cell.size() && cell.find_first_not_of(" \t\r", used) != std::string::npos) throw 0;
+    return v;
+  } catch (...) {
+    throw std::runtime_error("de Leva table " + path + " line " + std::to_string(line_no) +
+                             ": bad number '" + cell + "'");
+  }
+}
+
+// Reads the rows of one sex from the de Leva CSV, keyed by segment name; skips '#' lines.
+std::map<std::string, DeLevaRow> readDeLeva(const std::string& path, Sex sex) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open de Leva table: " + path);
+  std::map<std::string, DeLevaRow> rows;
+  std::string line;
+  int line_no = 0;
+  bool header_seen = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (!header_seen) {  // the first non-comment line is the column header
+      header_seen = true;
+      continue;
+    }
+    const auto c = splitCsv(line);
+    if (c.size() != 9)
+      throw std::runtime_error("de Leva table " + path + " line " + std::to_string(line_no) +
+                               ": expected 9 columns, got " + std::to_string(c.size()));
+    if (c[1] != toString(sex)) continue;
+    rows[c[0]] = DeLevaRow{parseNumber(c[3], path, line_no), parseNumber(c[4], path, line_no),
+                           parseNumber(c[5], path, line_no), parseNumber(c[6], path, line_no),
+                           parseNumber(c[7], path, line_no), parseNumber(c[8], path, line_no)};
+  }
+  return rows;
+}
+
+// Looks up a segment row, naming the file if it is missing.
+const DeLevaRow& row(const std::map<std::string, DeLevaRow>& rows, const std::string& seg,
+                     const std::string& path) {
+  const auto it = rows.find(seg);
+  if (it == rows.end()) throw std::runtime_error("de Leva table " + path + ": no row '" + seg + "'");
+  return it->second;
+}
+
+// Formats a number for MJCF, round-trip exact.
+std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v == 0.0 ? 0.0 : v);  // no "-0"
+  return buf;
+}
+
+// Formats a 3-vector "x y z".
+std::string v3(double x, double y, double z) { return num(x) + " " + num(y) + " " + num(z); }
+
+// Mass properties of a body in its own frame: mass, COM, diagonal inertia about the COM.
+struct Inertial {
+  double mass = 0;
+  double pos[3] = {0, 0, 0};
+  double diag[3] = {0, 0, 0};
+};
+
+// Inertial of a de Leva segment lying along the body's z axis, COM at z = com_z; r_sag -> x,
+// r_trans -> y, r_long -> z (de Leva's sagittal/transverse labels are ambiguous; the two differ little).
+Inertial verticalSegment(double mass, double len, double com_z, const DeLevaRow& r) {
+  Inertial in;
+  in.mass = mass;
+  in.pos[2] = com_z;
+  in.diag[0] = mass * std::pow(r.r_sag * len, 2);
+  in.diag[1] = mass * std::pow(r.r_trans * len, 2);
+  in.diag[2] = mass * std::pow(r.r_long * len, 2);
+  return in;
+}
+
+// Combines two inertials whose COMs lie on the z axis into one (parallel-axis theorem).
+Inertial combineOnZ(const Inertial& a, const Inertial& b) {
+  Inertial c;
+  c.mass = a.mass + b.mass;
+  c.pos[2] = (a.mass * a.pos[2] + b.mass * b.pos[2]) / c.mass;
+  const double da = a.pos[2] - c.pos[2], db = b.pos[2] - c.pos[2];
+  for (int k = 0; k < 2; ++k)
+    c.diag[k] = a.diag[k] + b.diag[k] + a.mass * da * da + b.mass * db * db;
+  c.diag[2] = a.diag[2] + b.diag[2];
+  return c;
+}
+
+// The <inertial .../> element of an Inertial.
+std::string inertialXml(const Inertial& in) {
+  return "<inertial pos=\"" + v3(in.pos[0], in.pos[1], in.pos[2]) + "\" mass=\"" + num(in.mass) +
+         "\" diaginertia=\"" + v3(in.diag[0], in.diag[1], in.diag[2]) + "\"/>";
+}
+
+// The <joint .../> element of a hinge with its range in radians.
+std::string hingeXml(const JointSpec& j, double ax, double ay, double az) {
+  return "<joint name=\"" + j.name + "\" type=\"hinge\" pos=\"0 0 0\" axis=\"" + v3(ax, ay, az) +
+         "\" limited=\"true\" range=\"" + num(j.range_lo_rad) + " " + num(j.range_hi_rad) + "\"/>";
+}
+
+// Checks a subject parameter range and throws std::invalid_argument naming it.
+void checkRange(const char* name, double v, double lo, double hi, const char* unit) {
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream msg;
+    msg << "buildHumanModel: " << name << " = " << v << " " << unit << " is outside the allowed range ["
+        << lo << ", " << hi << "] " << unit;
+    throw std::invalid_argument(msg.str());
+  }
+}
+
+// The 26 hinge joints in qpos order with ranges, torque limits (scaled) and nominal angles.
+std::vector<JointSpec> jointSpecs(double torque_scale) {
+  struct Base {
+    const char* name;
+    double lo_deg, hi_deg, torque, nominal;
+  };
+  const Base leg[] = {{"hip_flex", -30, 120, 250, 0}, {"hip_add", -45, 30, 200, 0},
+                      {"hip_rot", -45, 45, 100, 0},   {"knee", -5, 150, 250, 0},
+                      {"ankle_flex", -50, 30, 200, 0}, {"ankle_inv", -35, 25, 100, 0}};
+  const Base spine[] = {{"lumbar_flex", -30, 60, 250, 0}, {"lumbar_bend", -30, 30, 250, 0},
+                        {"lumbar_rot", -40, 40, 150, 0},  {"neck_flex", -60, 70, 50, 0},
+                        {"neck_bend", -45, 45, 50, 0},    {"neck_rot", -80, 80, 50, 0}};
+  const Base arm[] = {{"shoulder_flex", -60, 180, 100, 0}, {"shoulder_add", -150, 30, 100, 0},
+                      {"shoulder_rot", -90, 90, 60, 0},    {"elbow", 0, 150, 60, 0.17}};
+  std::vector<JointSpec> out;
+  const auto add = [&](const Base& b, const std::string& suffix) {
+    out.push_back(JointSpec{std::string(b.name) + suffix, deg(b.lo_deg), deg(b.hi_deg),
+                            b.torque * torque_scale, b.nominal});
+  };
+  for (const char* side : {"_l", "_r"})
+    for (const auto& b : leg) add(b, side);
+  for (const auto& b : spine) add(b, "");
+  for (const char* side : {"_l", "_r"})
+    for (const auto& b : arm) add(b, side);
+  return out;
+}
+
+}  // namespace
+
+// "male" / "female".
+std::string_view toString(Sex sex) { return sex == Sex::Male ? "male" : "female"; }
+
+// "male" / "female" -> Sex; throws std::invalid_argument otherwise.
+Sex sexFromString(std::string_view s) {
+  if (s == "male") return Sex::Male;
+  if (s == "female") return Sex::Female;
+  throw std::invalid_argument("sex = '" + std::string(s) + "' must be 'male' or 'female'");
+}
+
+// Builds the MJCF and the numbers describing it.
+HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv_path) {
+  checkRange("height_m", body.height_m, 1.0, 2.5, "m");
+  checkRange("mass_kg", body.mass_kg, 20.0, 200.0, "kg");
+  const auto rows = readDeLeva(deleva_csv_path, body.sex);
+  const auto R = [&](const char* seg) -> const DeLevaRow& { return row(rows, seg, deleva_csv_path); };
+  const DeLevaRow &head = R("head"), &head_c7 = R("head_c7"), &upper_trunk = R("upper_trunk"),
+                  &mid_trunk = R("mid_trunk"), &lower_trunk = R("lower_trunk"), &upper_arm = R("upper_arm"),
+                  &forearm = R("forearm"), &hand = R("hand"), &thigh = R("thigh"), &shank = R("shank_ajc"),
+                  &foot = R("foot");
+
+  const double H = body.height_m, M = body.mass_kg;
+  const double s = H / (body.sex == Sex::Male ? kRefHeightMale : kRefHeightFemale);
+
+  // Masses: fractions normalized over the segments used so they sum to the body mass.
+  const double frac_sum = head.mass_frac + upper_trunk.mass_frac + mid_trunk.mass_frac + lower_trunk.mass_frac +
+                          2 * (upper_arm.mass_frac + forearm.mass_frac + hand.mass_frac + thigh.mass_frac +
+                               shank.mass_frac + foot.mass_frac);
+  const auto mass = [&](const DeLevaRow& r) { return r.mass_frac / frac_sum * M; };
+
+  // Lengths, m.
+  const double L_head = head.length_m * s, L_head_c7 = head_c7.length_m * s;
+  const double L_ut = upper_trunk.length_m * s, L_mt = mid_trunk.length_m * s, L_lt = lower_trunk.length_m * s;
+  const double L_ua = upper_arm.length_m * s, L_fa = forearm.length_m * s, L_hand = hand.length_m * s;
+  const double L_th = thigh.length_m * s, L_sh = shank.length_m * s, L_foot = foot.length_m * s;
+  const double h_ankle = kAnkleHeightPerHeight * H;
+  const double hip_w = kHipWidthPerHeight * H, sh_w = kShoulderWidthPerHeight * H;
+  const double W_foot = kFootWidthPerLength * L_foot;
+
+  // Vertical stack (world z at the zero pose).
+  const double z_hip = h_ankle + L_sh + L_th;    // pelvis origin = mid hip joint centre
+  const double z_omph = z_hip + L_lt;            // lumbar joint = torso origin
+  const double z_supra = z_omph + L_mt + L_ut;   // suprasternale: shoulder joint height
+  const double z_neck = std::max(z_supra, H - L_head_c7);  // neck joint at C7 height
+  const double z_vertex = H;
+
+  // Inertials in body frames (de Leva com_frac measured from the first named endpoint).
+  const Inertial in_pelvis = verticalSegment(mass(lower_trunk), L_lt, L_lt * (1 - lower_trunk.com_frac), lower_trunk);
+  const Inertial in_torso =
+      combineOnZ(verticalSegment(mass(mid_trunk), L_mt, L_mt * (1 - mid_trunk.com_frac), mid_trunk),
+                 verticalSegment(mass(upper_trunk), L_ut, L_mt + L_ut * (1 - upper_trunk.com_frac), upper_trunk));
+  const double head_top = z_vertex - z_neck;
+  const Inertial in_head = verticalSegment(mass(head), L_head, head_top - head.com_frac * L_head, head);
+  const Inertial in_ua = verticalSegment(mass(upper_arm), L_ua, -upper_arm.com_frac * L_ua, upper_arm);
+  const Inertial in_fa = verticalSegment(mass(forearm), L_fa, -forearm.com_frac * L_fa, forearm);
+  const Inertial in_hand = verticalSegment(mass(hand), L_hand, -hand.com_frac * L_hand, hand);
+  const Inertial in_thigh = verticalSegment(mass(thigh), L_th, -thigh.com_frac * L_th, thigh);
+  const Inertial in_shank = verticalSegment(mass(shank), L_sh, -shank.com_frac * L_sh, shank);
+  Inertial in_foot;  // long axis along x: r_long -> x, r_trans -> y, r_sag -> z
+  in_foot.mass = mass(foot);
+  in_foot.pos[0] = (foot.com_frac - kAnkleFromHeel) * L_foot;
+  in_foot.pos[2] = -h_ankle / 2;
+  in_foot.diag[0] = in_foot.mass * std::pow(foot.r_long * L_foot, 2);
+  in_foot.diag[1] = in_foot.mass * std::pow(foot.r_trans * L_foot, 2);
+  in_foot.diag[2] = in_foot.mass * std::pow(foot.r_sag * L_foot, 2);
+
+  // Geom radii of the 1.75 m reference, scaled by stature.
+  const double g = H / 1.75;
+  const double r_pelvis = 0.08 * g, r_torso = 0.11 * g, r_shoulders = 0.05 * g, r_head = L_head / 2;
+  const double r_ua = 0.04 * g, r_fa = 0.033 * g, r_hand = 0.03 * g, r_th = 0.06 * g, r_sh = 0.045 * g;
+
+  HumanModel hm;
+  hm.joints = jointSpecs((M / kTorqueRefMass) * (H / kTorqueRefHeight));
+  const auto J = [&](const std::string& name) -> const JointSpec& {
+    for (const auto& j : hm.joints)
+      if (j.name == name) return j;
+    throw std::logic_error("no joint " + name);
+  };
+
+  std::ostringstream x;
+  // One leg: thigh, shank, foot; side = +1 left, -1 right.
+  const auto leg = [&](const std::string& sd, double side, const char* ind) {
+    x << ind << "<body name=\"thigh" << sd << "\" pos=\"" << v3(0, side * hip_w / 2, 0) << "\">\n"
+      << ind << "  " << inertialXml(in_thigh) << "\n"
+      << ind << "  " << hingeXml(J("hip_flex" + sd), 0, -1, 0) << "\n"
+      << ind << "  " << hingeXml(J("hip_add" + sd), -side, 0, 0) << "\n"
+      << ind << "  " << hingeXml(J("hip_rot" + sd), 0, 0, -side) << "\n"
+      << ind << "  <geom name=\"thigh" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_th)
+      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_th) << "\"/>\n"
+      << ind << "  <body name=\"shank" << sd << "\" pos=\"" << v3(0, 0, -L_th) << "\">\n"
+      << ind << "    " << inertialXml(in_shank) << "\n"
+      << ind << "    " << hingeXml(J("knee" + sd), 0, 1, 0) << "\n"
+      << ind << "    <geom name=\"shank" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_sh)
+      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -(L_sh - r_sh)) << "\"/>\n"
+      << ind << "    <body name=\"foot" << sd << "\" pos=\"" << v3(0, 0, -L_sh) << "\">\n"
+      << ind << "      " << inertialXml(in_foot) << "\n"
+      << ind << "      " << hingeXml(J("ankle_flex" + sd), 0, -1, 0) << "\n"
+      << ind << "      " << hingeXml(J("ankle_inv" + sd), -side, 0, 0) << "\n"
+      << ind << "      <geom name=\"foot" << sd << "_geom\" type=\"box\" size=\""
+      << v3(L_foot / 2, W_foot / 2, h_ankle / 2) << "\" pos=\""
+      << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle / 2) << "\" rgba=\"0.3 0.3 0.35 1\"/>\n"
+      << ind << "      <site name=\"sole" << sd << "\" pos=\"" << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle)
+      << "\" size=\"0.01\"/>\n"
+      << ind << "    </body>\n"
+      << ind << "  </body>\n"
+      << ind << "</body>\n";
+  };
+  // One arm: upper arm, forearm, hand (welded); side = +1 left, -1 right.
+  const auto arm = [&](const std::string& sd, double side, const char* ind) {
+    x << ind << "<body name=\"upper_arm" << sd << "\" pos=\"" << v3(0, side * sh_w / 2, z_supra - z_omph) << "\">\n"
+      << ind << "  " << inertialXml(in_ua) << "\n"
+      << ind << "  " << hingeXml(J("shoulder_flex" + sd), 0, -1, 0) << "\n"
+      << ind << "  " << hingeXml(J("shoulder_add" + sd), -side, 0, 0) << "\n"
+      << ind << "  " << hingeXml(J("shoulder_rot" + sd), 0, 0, -side) << "\n"
+      << ind << "  <geom name=\"upper_arm" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_ua)
+      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_ua) << "\"/>\n"
+      << ind << "  <body name=\"forearm" << sd << "\" pos=\"" << v3(0, 0, -L_ua) << "\">\n"
+      << ind << "    " << inertialXml(in_fa) << "\n"
+      << ind << "    " << hingeXml(J("elbow" + sd), 0, -1, 0) << "\n"
+      << ind << "    <geom name=\"forearm" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_fa)
+      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_fa) << "\"/>\n"
+      << ind << "    <body name=\"hand" << sd << "\" pos=\"" << v3(0, 0, -L_fa) << "\">\n"
+      << ind << "      " << inertialXml(in_hand) << "\n"
+      << ind << "      <geom name=\"hand" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_hand)
+      << "\" fromto=\"" << v3(0, 0, -r_hand) << " " << v3(0, 0, -L_hand) << "\"/>\n"
+      << ind << "    </body>\n"
+      << ind << "  </body>\n"
+      << ind << "</body>\n";
+  };
+
+  x << "<mujoco model=\"armswing_human\">\n"
+    << "  <!-- " << toString(body.sex) << ", height " << num(H) << " m, mass " << num(M)
+    << " kg; de Leva 1996 segments. x forward, y left, z up. -->\n"
+    << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+    << "  <option timestep=\"0.001\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
+    << "  <size njmax=\"2000\" nconmax=\"500\"/>\n"
+    << "  <visual><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.6 0.6 0.6\"/></visual>\n"
+    << "  <default>\n"
+    << "    <geom contype=\"2\" conaffinity=\"0\" condim=\"3\" friction=\"1 0.005 0.0001\""
+    << " solref=\"0.004 1\" solimp=\"0.95 0.99 0.001\" rgba=\"0.8 0.65 0.55 1\"/>\n"
+    << "    <joint damping=\"0\" armature=\"0\" stiffness=\"0\" frictionloss=\"0\"/>\n"
+    << "    <motor gear=\"1\" ctrllimited=\"true\"/>\n"
+    << "  </default>\n"
+    << "  <worldbody>\n"
+    << "    <light name=\"sun\" pos=\"0 0 4\" dir=\"0 0 -1\" directional=\"true\"/>\n"
+    << "    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" friction=\"1 0.005 0.0001\""
+    << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.6 0.7 0.6 1\"/>\n"
+    << "    <body name=\"pelvis\" pos=\"" << v3(0, 0, z_hip) << "\">\n"
+    << "      <freejoint name=\"root\"/>\n"
+    << "      " << inertialXml(in_pelvis) << "\n"
+    << "      <geom name=\"pelvis_geom\" type=\"capsule\" size=\"" << num(r_pelvis) << "\" fromto=\""
+    << v3(0, hip_w / 2, L_lt * 0.4) << " " << v3(0, -hip_w / 2, L_lt * 0.4) << "\"/>\n";
+  leg("_l", +1, "      ");
+  leg("_r", -1, "      ");
+  x << "      <body name=\"torso\" pos=\"" << v3(0, 0, L_lt) << "\">\n"
+    << "        " << inertialXml(in_torso) << "\n"
+    << "        " << hingeXml(J("lumbar_flex"), 0, 1, 0) << "\n"
+    << "        " << hingeXml(J("lumbar_bend"), -1, 0, 0) << "\n"
+    << "        " << hingeXml(J("lumbar_rot"), 0, 0, 1) << "\n"
+    << "        <geom name=\"torso_geom\" type=\"capsule\" size=\"" << num(r_torso) << "\" fromto=\""
+    << v3(0, 0, r_torso * 0.5) << " " << v3(0, 0, z_supra - z_omph - r_torso * 0.5) << "\"/>\n"
+    << "        <geom name=\"shoulders_geom\" type=\"capsule\" size=\"" << num(r_shoulders) << "\" fromto=\""
+    << v3(0, sh_w / 2, z_supra - z_omph - r_shoulders) << " " << v3(0, -sh_w / 2, z_supra - z_omph - r_shoulders)
+    << "\"/>\n"
+    << "        <body name=\"head\" pos=\"" << v3(0, 0, z_neck - z_omph) << "\">\n"
+    << "          " << inertialXml(in_head) << "\n"
+    << "          " << hingeXml(J("neck_flex"), 0, 1, 0) << "\n"
+    << "          " << hingeXml(J("neck_bend"), -1, 0, 0) << "\n"
+    << "          " << hingeXml(J("neck_rot"), 0, 0, 1) << "\n"
+    << "          <geom name=\"head_geom\" type=\"sphere\" size=\"" << num(r_head) << "\" pos=\""
+    << v3(0, 0, head_top - r_head) << "\"/>\n"
+    << "        </body>\n";
+  arm("_l", +1, "        ");
+  arm("_r", -1, "        ");
+  x << "      </body>\n"
+    << "    </body>\n"
+    << "  </worldbody>\n"
+    << "  <actuator>\n";
+  for (const auto& j : hm.joints)
+    x << "    <motor name=\"" << j.name << "\" joint=\"" << j.name << "\" ctrlrange=\""
+      << num(-j.torque_limit_Nm) << " " << num(j.torque_limit_Nm) << "\"/>\n";
+  x << "  </actuator>\n"
+    << "</mujoco>\n";
+
+  hm.mjcf = x.str();
+  hm.total_mass_kg = in_pelvis.mass + in_torso.mass + in_head.mass +
+                     2 * (in_ua.mass + in_fa.mass + in_hand.mass + in_thigh.mass + in_shank.mass + in_foot.mass);
+  hm.leg_length_m = L_th + L_sh;
+  hm.ankle_height_m = h_ankle;
+  hm.foot_length_m = L_foot;
+  hm.foot_width_m = W_foot;
+  hm.hip_width_m = hip_w;
+  return hm;
+}
+
+}  // namespace armswing::model

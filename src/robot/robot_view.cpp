@@ -1,0 +1,110 @@
+#include "robot/robot_view.hpp"
+
+#include <stdexcept>
+
+namespace armswing::robot {
+
+RobotView::RobotView(const mjModel* m)
+    : m_(m),
+      d_(mj_makeData(m)),
+      A_(m->nv, m->nv),
+      bias_(m->nv),
+      qvel_(m->nv),
+      jacp_(3, m->nv),
+      jacr_(3, m->nv) {
+  if (!d_) throw std::runtime_error("RobotView: mj_makeData failed");
+  for (int b = 0; b < m->nbody; ++b) total_mass_ += m->body_mass[b];
+  update(m->qpos0, d_->qvel);
+}
+
+RobotView::~RobotView() { mj_deleteData(d_); }
+
+void RobotView::update(const mjtNum* qpos, const mjtNum* qvel) {
+  mju_copy(d_->qpos, qpos, m_->nq);
+  mju_copy(d_->qvel, qvel, m_->nv);
+  mj_kinematics(m_, d_);
+  mj_comPos(m_, d_);
+  mj_crb(m_, d_);
+  mj_factorM(m_, d_);
+  mj_comVel(m_, d_);
+  mj_rne(m_, d_, 0, d_->qfrc_bias);
+  // Body accelerations at q̈ = 0 (cacc), for the J̇q̇ queries; no contacts live in this data.
+  mju_zero(d_->qacc, m_->nv);
+  mj_rnePostConstraint(m_, d_);
+  mj_fullM(m_, A_.data(), d_->qM);  // symmetric, so row/column-major does not matter
+  bias_ = Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, m_->nv);
+  qvel_ = Eigen::Map<const Eigen::VectorXd>(d_->qvel, m_->nv);
+}
+
+void RobotView::solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
+  // Column-major: each column is one contiguous n-vector, the layout mj_solveM expects.
+  const int cols = static_cast<int>(Y.cols());
+  for (int j = 0; j < cols; ++j) mj_solveM(m_, d_, X.col(j).data(), Y.col(j).data(), 1);
+}
+
+void RobotView::siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const {
+  mj_jacSite(m_, d_, jacp_.data(), jacr_.data(), site_id);
+  J_W_site.topRows<3>() = jacp_;
+  J_W_site.bottomRows<3>() = jacr_;
+}
+
+void RobotView::bodyAngularJacobian(int body_id, Eigen::Ref<Eigen::MatrixXd> J_W_body) const {
+  mj_jacBody(m_, d_, nullptr, jacr_.data(), body_id);
+  J_W_body = jacr_;
+}
+
+void RobotView::bodyLinearJacobian(int body_id, Eigen::Ref<Eigen::MatrixXd> J_W_body) const {
+  mj_jacBody(m_, d_, jacp_.data(), nullptr, body_id);
+  J_W_body = jacp_;
+}
+
+void RobotView::comJacobian(Eigen::Ref<Eigen::MatrixXd> J_W_com) const {
+  mj_jacSubtreeCom(m_, d_, jacp_.data(), 0);
+  J_W_com = jacp_;
+}
+
+Eigen::Matrix<double, 6, 1> RobotView::objectBiasAcceleration(int objtype, int objid) const {
+  mjtNum acc_rot_lin[6];
+  mj_objectAcceleration(m_, d_, objtype, objid, acc_rot_lin, 0);
+  Eigen::Matrix<double, 6, 1> out;
+  // MuJoCo's world body accelerates at -gravity in cacc; remove it to get J̇q̇ alone.
+  for (int i = 0; i < 3; ++i) out[i] = acc_rot_lin[3 + i] + m_->opt.gravity[i];
+  for (int i = 0; i < 3; ++i) out[3 + i] = acc_rot_lin[i];
+  return out;
+}
+
+Eigen::Matrix<double, 6, 1> RobotView::siteBiasAcceleration(int site_id) const {
+  return objectBiasAcceleration(mjOBJ_SITE, site_id);
+}
+
+Eigen::Matrix<double, 6, 1> RobotView::bodyBiasAcceleration(int body_id) const {
+  return objectBiasAcceleration(mjOBJ_XBODY, body_id);
+}
+
+Eigen::Vector3d RobotView::comBiasAcceleration() const {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int b = 1; b < m_->nbody; ++b) {
+    sum += m_->body_mass[b] * objectBiasAcceleration(mjOBJ_BODY, b).head<3>();
+  }
+  return sum / total_mass_;
+}
+
+Eigen::Vector3d RobotView::p_W_site(int site_id) const {
+  return Eigen::Map<const Eigen::Vector3d>(d_->site_xpos + 3 * site_id);
+}
+
+Eigen::Matrix3d RobotView::R_W_site(int site_id) const {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->site_xmat + 9 * site_id);
+}
+
+Eigen::Vector3d RobotView::p_W_body(int body_id) const {
+  return Eigen::Map<const Eigen::Vector3d>(d_->xpos + 3 * body_id);
+}
+
+Eigen::Matrix3d RobotView::R_W_body(int body_id) const {
+  return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d_->xmat + 9 * body_id);
+}
+
+Eigen::Vector3d RobotView::p_W_com() const { return Eigen::Map<const Eigen::Vector3d>(d_->subtree_com); }
+
+}  // namespace armswing::robot

@@ -1,0 +1,90 @@
+// A read-only view of one MuJoCo model: given (qpos, qvel) it exposes the joint-space inertia A,
+// the bias b + g, frame/COM Jacobians and their J̇q̇ terms, and frame poses. It owns one mjData
+// used as a workspace; every buffer is sized at construction, so update() and the queries do not
+// allocate. World frame W (MuJoCo's), SI units; n = model nv.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace armswing::robot {
+
+// Row-major 3×n buffer, the layout mj_jac* writes.
+using Jac3 = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Kinematics and dynamics of one model at one state.
+class RobotView {
+ public:
+  // Creates the workspace for model `m` (not owned; must outlive the view).
+  explicit RobotView(const mjModel* m);
+  ~RobotView();
+  RobotView(const RobotView&) = delete;
+  RobotView& operator=(const RobotView&) = delete;
+
+  // Recomputes everything for the state qpos (nq), qvel (nv). Allocation-free.
+  void update(const mjtNum* qpos, const mjtNum* qvel);
+
+  // Number of generalized velocities n (6 floating-base + actuated).
+  int nv() const { return m_->nv; }
+  // Number of actuated joints k (= nu; actuator i drives dof 6 + i).
+  int nu() const { return m_->nu; }
+  // The model.
+  const mjModel* model() const { return m_; }
+  // The workspace data after update() (kinematics, qM factorized, qfrc_bias).
+  const mjData* data() const { return d_; }
+
+  // Joint-space inertia A, n×n, symmetric positive definite.
+  const Eigen::MatrixXd& A() const { return A_; }
+  // Coriolis/centrifugal + gravity b + g, n (MuJoCo qfrc_bias).
+  const Eigen::VectorXd& bias() const { return bias_; }
+  // Generalized velocity q̇ of the last update, n.
+  const Eigen::VectorXd& qvel() const { return qvel_; }
+
+  // X = A⁻¹ Y for an n×c column-major Y, using MuJoCo's sparse LDLᵀ factor. Allocation-free.
+  void solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
+
+  // Linear (rows 0-2) and angular (rows 3-5) Jacobian of a site, W, 6×n.
+  void siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const;
+  // Angular Jacobian of a body frame, W, 3×n.
+  void bodyAngularJacobian(int body_id, Eigen::Ref<Eigen::MatrixXd> J_W_body) const;
+  // Linear Jacobian of a body frame origin, W, 3×n.
+  void bodyLinearJacobian(int body_id, Eigen::Ref<Eigen::MatrixXd> J_W_body) const;
+  // Linear Jacobian of the whole-body centre of mass, W, 3×n.
+  void comJacobian(Eigen::Ref<Eigen::MatrixXd> J_W_com) const;
+
+  // J̇q̇ of a site: linear (0-2, m/s²) and angular (3-5, rad/s²), W.
+  Eigen::Matrix<double, 6, 1> siteBiasAcceleration(int site_id) const;
+  // J̇q̇ of a body frame: linear (0-2) at its origin and angular (3-5), W.
+  Eigen::Matrix<double, 6, 1> bodyBiasAcceleration(int body_id) const;
+  // J̇q̇ of the whole-body centre of mass, W, m/s².
+  Eigen::Vector3d comBiasAcceleration() const;
+
+  // Site position, W, m.
+  Eigen::Vector3d p_W_site(int site_id) const;
+  // Site orientation (columns: site axes in W).
+  Eigen::Matrix3d R_W_site(int site_id) const;
+  // Body frame origin, W, m.
+  Eigen::Vector3d p_W_body(int body_id) const;
+  // Body frame orientation.
+  Eigen::Matrix3d R_W_body(int body_id) const;
+  // Whole-body centre of mass, W, m.
+  Eigen::Vector3d p_W_com() const;
+  // Total mass, kg.
+  double totalMass() const { return total_mass_; }
+
+ private:
+  // Point acceleration bias (q̈ = 0, gravity removed) of an object, [lin; ang], W.
+  Eigen::Matrix<double, 6, 1> objectBiasAcceleration(int objtype, int objid) const;
+
+  const mjModel* m_;
+  mjData* d_;
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd bias_;
+  Eigen::VectorXd qvel_;
+  mutable Jac3 jacp_, jacr_;
+  double total_mass_ = 0.0;
+};
+
+}  // namespace armswing::robot

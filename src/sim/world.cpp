@@ -1,0 +1,103 @@
+#include "sim/world.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "model/human_model.hpp"
+
+namespace armswing::sim {
+
+namespace {
+
+// Id of a named object, or a MujocoError naming what is missing.
+int requireId(const mjModel* m, int type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) throw MujocoError(std::string("model has no ") + mju_type2Str(type) + " named '" + name + "'");
+  return id;
+}
+
+}  // namespace
+
+World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(model)) {
+  namespace names = armswing::model::names;
+  mjModel* m = model_.get();
+  sole_site_ = {requireId(m, mjOBJ_SITE, names::kSoleSiteL), requireId(m, mjOBJ_SITE, names::kSoleSiteR)};
+  foot_geom_ = {requireId(m, mjOBJ_GEOM, names::kFootGeomL), requireId(m, mjOBJ_GEOM, names::kFootGeomR)};
+  floor_geom_ = requireId(m, mjOBJ_GEOM, names::kFloorGeom);
+  pelvis_body_ = requireId(m, mjOBJ_BODY, names::kPelvis);
+  m->opt.timestep = options.timestep;
+  // MuJoCo mixes the two geoms' friction by taking the maximum; set both sides.
+  for (int g : {floor_geom_, foot_geom_[0], foot_geom_[1]}) m->geom_friction[3 * g] = options.friction;
+  data_.reset(mj_makeData(m));
+  mj_forward(m, data_.get());
+}
+
+void World::step(const Eigen::VectorXd& tau) {
+  mjData* d = data_.get();
+  for (int i = 0; i < model_->nu; ++i) d->ctrl[i] = tau[i];
+  mj_step(model_.get(), d);
+}
+
+std::array<FootWrench, 2> World::measureFeet() const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  std::array<FootWrench, 2> out;
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    int foot = -1;
+    double sign = 1.0;
+    for (int f = 0; f < 2; ++f) {
+      // The contact force acts on geom2 along the normal (from geom1 to geom2).
+      if (con.geom2 == foot_geom_[f]) foot = f, sign = 1.0;
+      if (con.geom1 == foot_geom_[f]) foot = f, sign = -1.0;
+    }
+    if (foot < 0) continue;
+    mjtNum f_con[6];
+    mj_contactForce(m, d, i, f_con);
+    // Contact frame rows: normal, tangent 1, tangent 2.
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> frame(con.frame);
+    const Eigen::Vector3d f_W = sign * frame.transpose() * Eigen::Vector3d(f_con[0], f_con[1], f_con[2]);
+    const Eigen::Vector3d t_W = sign * frame.transpose() * Eigen::Vector3d(con.dim >= 4 ? f_con[3] : 0.0,
+                                                                           con.dim >= 6 ? f_con[4] : 0.0,
+                                                                           con.dim >= 6 ? f_con[5] : 0.0);
+    const Eigen::Vector3d o = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * sole_site_[foot]);
+    const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(con.pos);
+    out[foot].f_W += f_W;
+    out[foot].m_W_sole += (p - o).cross(f_W) + t_W;
+    out[foot].contacts += 1;
+  }
+  for (int f = 0; f < 2; ++f) {
+    FootWrench& w = out[f];
+    const Eigen::Vector3d o = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * sole_site_[f]);
+    w.p_W_cop = o;
+    if (w.f_W.z() > 1e-6) {
+      // CoP on the plane z = o_z: moment about it has no horizontal part from the normal force.
+      const Eigen::Vector3d r(-w.m_W_sole.y() / w.f_W.z(), w.m_W_sole.x() / w.f_W.z(), 0.0);
+      w.p_W_cop = o + r;
+    }
+    const Eigen::Vector3d r = w.p_W_cop - o;
+    w.m_z_free = w.m_W_sole.z() - r.cross(w.f_W).z();
+  }
+  return out;
+}
+
+FallCheck World::checkFall(double z_ref_pelvis, double max_drop_m) const {
+  const mjData* d = data_.get();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& con = d->contact[i];
+    const int other = con.geom1 == floor_geom_ ? con.geom2 : (con.geom2 == floor_geom_ ? con.geom1 : -1);
+    if (other < 0 || other == foot_geom_[0] || other == foot_geom_[1]) continue;
+    const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, other);
+    const int body = model_->geom_bodyid[other];
+    const char* body_name = mj_id2name(model_.get(), mjOBJ_BODY, body);
+    return {true, std::string("body '") + (body_name ? body_name : "?") + "' (geom '" + (name ? name : "?") +
+                      "') touched the floor"};
+  }
+  const double z = d->xpos[3 * pelvis_body_ + 2];
+  if (z < z_ref_pelvis - max_drop_m) {
+    return {true, "pelvis dropped " + std::to_string(z_ref_pelvis - z) + " m below its reference"};
+  }
+  return {};
+}
+
+}  // namespace armswing::sim

@@ -1,0 +1,303 @@
+#include "wbc/controller.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace armswing::wbc {
+
+// Task-space buffers for one support mode; every size is fixed by (n, k, c, m).
+struct ModeWorkspace {
+  ModeWorkspace(const robot::RobotView& robot, Support s, const FrameIds& ids)
+      : support(s),
+        cs(robot, s == Support::Double ? std::vector<int>{ids.sole_site[0], ids.sole_site[1]}
+                                       : std::vector<int>{ids.sole_site[s == Support::Left ? 0 : 1]}),
+        m(WholeBodyController::taskRows(s)),
+        J(m, robot.nv()),
+        Jdqd(m),
+        xdd_ref(m),
+        Jstar(m, robot.nu()),
+        JstarPhi(m, robot.nu()),
+        JbarStarT(m, robot.nu()),
+        LstarInv(m, m),
+        llt_task(m),
+        F(m),
+        NstarT(robot.nu(), robot.nu()),
+        tau_task(robot.nu()),
+        tau_null(robot.nu()),
+        tau_post(robot.nu()),
+        qdd_post(robot.nu()),
+        Gbar(robot.nu()),
+        G(robot.nu()),
+        lambda(cs.rows()),
+        Jsite(6, robot.nv()),
+        x_err(m) {}
+
+  Support support;
+  ContactSpace cs;
+  int m;
+  Eigen::MatrixXd J;
+  Eigen::VectorXd Jdqd, xdd_ref;
+  Eigen::MatrixXd Jstar, JstarPhi, JbarStarT, LstarInv;
+  Eigen::LLT<Eigen::MatrixXd> llt_task;
+  Eigen::VectorXd F;
+  Eigen::MatrixXd NstarT;
+  Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
+  Eigen::VectorXd Gbar, G;  // Ḡ (k) and G (k, a row stored as a column)
+  Eigen::VectorXd lambda;
+  Eigen::Matrix<double, 12, 6> Z;  // internal-force basis (double support)
+  Eigen::MatrixXd Jsite;    // scratch 6×n
+  Eigen::VectorXd x_err;    // task position errors (m or rad per row)
+};
+
+namespace {
+
+// Rotation vector (axis·angle, W) that takes R to R_d: log(R_d Rᵀ).
+Eigen::Vector3d orientationError(const Eigen::Matrix3d& R_d, const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(Eigen::Matrix3d(R_d * R.transpose()));
+  return aa.angle() * aa.axis();
+}
+
+// Skew-symmetric cross-product matrix [v]×.
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return S;
+}
+
+}  // namespace
+
+WholeBodyController::WholeBodyController(const robot::RobotView& robot, const FrameIds& ids,
+                                         const Eigen::VectorXd& q_nominal, const Eigen::VectorXd& torque_limit,
+                                         const Gains& gains)
+    : robot_(robot),
+      ids_(ids),
+      q_nominal_(q_nominal),
+      torque_limit_(torque_limit),
+      gains_(gains),
+      n_(robot.nv()),
+      k_(robot.nu()) {
+  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+    modes_[static_cast<int>(s)] = std::make_unique<ModeWorkspace>(robot, s, ids);
+  }
+  result_.tau = Eigen::VectorXd::Zero(k_);
+  for (auto& w : result_.wrench_pred) w.setZero();
+}
+
+WholeBodyController::~WholeBodyController() = default;
+
+const ContactSpace& WholeBodyController::contactSpace(Support s) const { return modes_[static_cast<int>(s)]->cs; }
+const Eigen::MatrixXd& WholeBodyController::taskJacobian(Support s) const { return modes_[static_cast<int>(s)]->J; }
+const Eigen::VectorXd& WholeBodyController::taskBiasAcceleration(Support s) const {
+  return modes_[static_cast<int>(s)]->Jdqd;
+}
+const Eigen::VectorXd& WholeBodyController::taskAccelerationRef(Support s) const {
+  return modes_[static_cast<int>(s)]->xdd_ref;
+}
+const Eigen::MatrixXd& WholeBodyController::taskJacobianStar(Support s) const {
+  return modes_[static_cast<int>(s)]->Jstar;
+}
+const Eigen::MatrixXd& WholeBodyController::taskNullSpaceT(Support s) const {
+  return modes_[static_cast<int>(s)]->NstarT;
+}
+
+void WholeBodyController::predictAcceleration(Support s, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const {
+  const ContactSpace& cs = modes_[static_cast<int>(s)]->cs;
+  qdd = cs.qddDrift();
+  qdd.noalias() += cs.AinvNcT().rightCols(k_) * tau;
+}
+
+void WholeBodyController::buildTasks(ModeWorkspace& w, const TaskReference& ref) {
+  const double kp = gains_.task_kp, kd = gains_.task_kd;
+  const Eigen::VectorXd& qd = robot_.qvel();
+  int r = 0;
+
+  // Horizontal COM (2 rows).
+  robot_.comJacobian(w.Jsite.topRows(3));
+  w.J.middleRows(r, 2) = w.Jsite.topRows(2);
+  {
+    const Eigen::Vector2d p = robot_.p_W_com().head<2>();
+    const Eigen::Vector2d v = w.Jsite.topRows(2) * qd;
+    w.Jdqd.segment<2>(r) = robot_.comBiasAcceleration().head<2>();
+    w.x_err.segment<2>(r) = ref.p_W_com - p;
+    w.xdd_ref.segment<2>(r) = ref.a_W_com + kd * (ref.v_W_com - v) + kp * (ref.p_W_com - p);
+    result_.err_com = (ref.p_W_com - p).norm();
+  }
+  r += 2;
+
+  // Pelvis height (1 row).
+  robot_.bodyLinearJacobian(ids_.pelvis, w.Jsite.topRows(3));
+  w.J.row(r) = w.Jsite.row(2);
+  {
+    const double z = robot_.p_W_body(ids_.pelvis).z();
+    const double vz = w.Jsite.row(2).dot(qd);
+    w.Jdqd[r] = robot_.bodyBiasAcceleration(ids_.pelvis)[2];
+    w.x_err[r] = ref.z_W_pelvis - z;
+    w.xdd_ref[r] = ref.az_W_pelvis + kd * (ref.vz_W_pelvis - vz) + kp * (ref.z_W_pelvis - z);
+    result_.err_pelvis_z = std::abs(ref.z_W_pelvis - z);
+  }
+  r += 1;
+
+  // Pelvis, torso and head orientation (3 rows each); desired ω and ω̇ are zero.
+  const std::array<int, 3> bodies{ids_.pelvis, ids_.torso, ids_.head};
+  const std::array<const Eigen::Matrix3d*, 3> targets{&ref.R_W_pelvis, &ref.R_W_torso, &ref.R_W_head};
+  const std::array<double*, 3> errs{&result_.err_pelvis_ori, &result_.err_torso_ori, &result_.err_head_ori};
+  for (int i = 0; i < 3; ++i) {
+    robot_.bodyAngularJacobian(bodies[i], w.J.middleRows(r, 3));
+    const Eigen::Vector3d e = orientationError(*targets[i], robot_.R_W_body(bodies[i]));
+    const Eigen::Vector3d omega = w.J.middleRows(r, 3) * qd;
+    w.Jdqd.segment<3>(r) = robot_.bodyBiasAcceleration(bodies[i]).tail<3>();
+    w.x_err.segment<3>(r) = e;
+    w.xdd_ref.segment<3>(r) = kp * e - kd * omega;
+    *errs[i] = e.norm();
+    r += 3;
+  }
+
+  // Swing sole position and orientation (6 rows, single support only).
+  if (w.support != Support::Double) {
+    const int site = ids_.sole_site[w.support == Support::Left ? 1 : 0];
+    robot_.siteJacobian(site, w.J.middleRows(r, 6));
+    const Eigen::Matrix<double, 6, 1> v = w.J.middleRows(r, 6) * qd;
+    w.Jdqd.segment<6>(r) = robot_.siteBiasAcceleration(site);
+    const Eigen::Vector3d ep = ref.p_W_swing - robot_.p_W_site(site);
+    const Eigen::Vector3d eo = orientationError(ref.R_W_swing, robot_.R_W_site(site));
+    w.x_err.segment<3>(r) = ep;
+    w.x_err.segment<3>(r + 3) = eo;
+    w.xdd_ref.segment<3>(r) = ref.a_W_swing + kd * (ref.v_W_swing - v.head<3>()) + kp * ep;
+    w.xdd_ref.segment<3>(r + 3) = kp * eo - kd * v.tail<3>();
+    result_.err_swing_pos = ep.norm();
+    result_.err_swing_ori = eo.norm();
+  } else {
+    result_.err_swing_pos = 0.0;
+    result_.err_swing_ori = 0.0;
+  }
+}
+
+void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& ref) {
+  // Internal wrenches: y = (f, m) on the left sole, its opposite (transported) on the right.
+  // They leave every acceleration unchanged; λ changes by −Z y (controller-math.md §1).
+  const ContactSpace& cs = w.cs;
+  const Eigen::Vector3d d_LR = robot_.p_W_site(ids_.sole_site[0]) - robot_.p_W_site(ids_.sole_site[1]);
+  w.Z.setZero();
+  w.Z.topRows<6>().setIdentity();
+  w.Z.block<3, 3>(6, 0) = -Eigen::Matrix3d::Identity();
+  w.Z.block<3, 3>(9, 0) = -skew(d_LR);
+  w.Z.block<3, 3>(9, 3) = -Eigen::Matrix3d::Identity();
+
+  w.lambda = cs.lambdaDrift();
+  w.lambda.noalias() -= cs.JbarcT().rightCols(k_) * result_.tau;
+  const Eigen::Vector3d f_net = w.lambda.segment<3>(0) + w.lambda.segment<3>(6);
+  const double share = std::clamp(ref.load_share_left, 0.0, 1.0);
+  Eigen::Matrix<double, 12, 1> residual = w.lambda;  // λ − λ_des
+  residual.segment<3>(0) -= share * f_net;
+  residual.segment<3>(6) -= (1.0 - share) * f_net;
+  // Weights: forces (1/N²) and moments (1/(N·m)²) balanced by a 0.1 m lever.
+  Eigen::Matrix<double, 12, 1> weight;
+  weight << 1, 1, 1, 100, 100, 100, 1, 1, 1, 100, 100, 100;
+  const Eigen::Matrix<double, 12, 6> WZ = weight.asDiagonal() * w.Z;
+  const Eigen::Matrix<double, 6, 6> H = w.Z.transpose() * WZ;
+  const Eigen::Matrix<double, 6, 1> y = H.llt().solve(WZ.transpose() * residual);
+  // τ_int = (J_cᵀ Z y) on the actuated joints.
+  const Eigen::Matrix<double, 12, 1> Zy = w.Z * y;
+  result_.tau.noalias() += cs.Jc().rightCols(k_).transpose() * Zy;
+}
+
+const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
+  ModeWorkspace& w = *modes_[static_cast<int>(ref.support)];
+  ContactSpace& cs = w.cs;
+  result_.status = ControlStatus::Ok;
+  if (!cs.compute()) {
+    result_.status = ControlStatus::SingularContact;
+    return result_;
+  }
+  buildTasks(w, ref);
+
+  // Tasks (eqs. 5-10): J* = J Ū, Λ*⁻¹ = J* Φ J*ᵀ, c_x = J̇q̇ + J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
+  w.Jstar.noalias() = w.J * cs.Ubar();
+  w.JstarPhi.noalias() = w.Jstar * cs.Phi();
+  w.LstarInv.noalias() = w.JstarPhi * w.Jstar.transpose();
+  w.llt_task.compute(w.LstarInv);
+  if (w.llt_task.info() != Eigen::Success) {
+    result_.status = ControlStatus::SingularTask;
+    return result_;
+  }
+  w.F = w.xdd_ref - w.Jdqd;
+  w.F.noalias() -= w.J * cs.qddDrift();
+  w.llt_task.solveInPlace(w.F);
+  w.tau_task.noalias() = w.Jstar.transpose() * w.F;
+
+  // Task null space N*ᵀ = I − J*ᵀ J̄*ᵀ with J̄*ᵀ = Λ* J* Φ (eq. 12).
+  w.JbarStarT = w.JstarPhi;
+  w.llt_task.solveInPlace(w.JbarStarT);
+  w.NstarT.setIdentity();
+  w.NstarT.noalias() -= w.Jstar.transpose() * w.JbarStarT;
+
+  // Posture (controller-math.md §4): τ_post = Φ⁺(q̈_post − c_s) on the actuated joints.
+  {
+    const mjtNum* qpos = robot_.data()->qpos;
+    const Eigen::Map<const Eigen::VectorXd> q_act(qpos + 7, k_);
+    w.qdd_post = gains_.posture_kp * (q_nominal_ - q_act) - gains_.posture_kd * robot_.qvel().tail(k_);
+    w.qdd_post -= cs.qddDrift().tail(k_);
+    w.tau_post.noalias() = cs.PhiPinv() * w.qdd_post;
+  }
+
+  // Stance-foot vertical moment (eqs. 13-17), single support only.
+  result_.m_z_task = 0.0;
+  if (ref.support != Support::Double && moment_policy_.limited) {
+    const int row = 5;  // world-z moment of the single stance foot
+    const auto g = cs.JbarcT().row(row).tail(k_);
+    w.G.noalias() = w.NstarT.transpose() * g.transpose();  // G = g N*ᵀ, stored as a column
+    w.tau_null.noalias() = cs.Phi() * w.G;                  // Φ Gᵀ
+    const double GPhiG = w.G.dot(w.tau_null);
+    const double m_z_task = cs.lambdaDrift()[row] - g.dot(w.tau_task);
+    const double m_z_free = m_z_task - w.G.dot(w.tau_post);
+    const double m_d = std::clamp(m_z_free, -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
+    result_.m_z_task = m_z_task;
+    if (GPhiG > 1e-12) {
+      w.Gbar = w.tau_null / GPhiG;
+      // τ_null = Ḡ m̃ + (I − Ḡ G) τ_post
+      const double m_tilde = m_z_task - m_d;
+      w.tau_null = w.tau_post - w.Gbar * w.G.dot(w.tau_post) + w.Gbar * m_tilde;
+    } else {
+      w.tau_null = w.tau_post;
+    }
+  } else {
+    w.tau_null = w.tau_post;
+  }
+  result_.tau = w.tau_task;
+  result_.tau.noalias() += w.NstarT * w.tau_null;
+
+  if (ref.support == Support::Double) distributeLoad(w, ref);
+
+  // Torque limits.
+  result_.saturated = 0;
+  for (int i = 0; i < k_; ++i) {
+    const double lim = torque_limit_[i];
+    if (std::abs(result_.tau[i]) > lim) {
+      result_.tau[i] = std::clamp(result_.tau[i], -lim, lim);
+      ++result_.saturated;
+    }
+  }
+  if (!result_.tau.allFinite()) {
+    result_.status = ControlStatus::NonFinite;
+    return result_;
+  }
+
+  // Predicted contact wrench for the torque actually applied (eq. 3).
+  w.lambda = cs.lambdaDrift();
+  w.lambda.noalias() -= cs.JbarcT().rightCols(k_) * result_.tau;
+  for (auto& wr : result_.wrench_pred) wr.setZero();
+  if (ref.support == Support::Double) {
+    result_.wrench_pred[0] = w.lambda.segment<6>(0);
+    result_.wrench_pred[1] = w.lambda.segment<6>(6);
+    result_.m_z_pred = 0.0;
+  } else {
+    const int foot = ref.support == Support::Left ? 0 : 1;
+    result_.wrench_pred[foot] = w.lambda.segment<6>(0);
+    result_.m_z_pred = w.lambda[5];
+    if (!moment_policy_.limited) result_.m_z_task = result_.m_z_pred;
+  }
+  return result_;
+}
+
+}  // namespace armswing::wbc

@@ -1,0 +1,133 @@
+// The paper's contact-consistent whole-body controller (eqs. 1-17; controller-math.md §§1-4):
+// tasks through Φ-weighted inverses in the actuated space, the stance foot's vertical moment
+// constraint in the task null space, and a weak posture level below both.
+// n = nv (6 + k), k = nu actuated joints. World frame W, SI units. compute() does not allocate.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+
+#include "robot/robot_view.hpp"
+#include "wbc/contact_space.hpp"
+
+namespace armswing::wbc {
+
+// Which feet are constrained: both, or only the named stance foot (the other is the swing foot).
+enum class Support { Double = 0, Left = 1, Right = 2 };
+
+// Model ids of the frames the tasks and contacts use.
+struct FrameIds {
+  // Sole sites, [left, right].
+  std::array<int, 2> sole_site;
+  // Bodies with an orientation task.
+  int pelvis, torso, head;
+};
+
+// Task and posture gains: ẍ_ref = ẍ_d + kd (ẋ_d − ẋ) + kp (x_d − x).
+struct Gains {
+  // Task stiffness, 1/s²; task damping, 1/s.
+  double task_kp = 400.0, task_kd = 40.0;
+  // Posture stiffness, 1/s²; posture damping, 1/s.
+  double posture_kp = 25.0, posture_kd = 10.0;
+};
+
+// Treatment of the stance foot's vertical (world z) reaction moment in single support.
+struct FootMomentPolicy {
+  // False: the moment is free (no constraint level).
+  bool limited = false;
+  // |m_z| bound when limited, N·m (0 = the paper's zero-moment constraint).
+  double limit_Nm = 0.0;
+};
+
+// Desired task trajectories for one tick (orientation tasks hold R_d with zero ω_d, ω̇_d).
+struct TaskReference {
+  // Contact schedule.
+  Support support = Support::Double;
+  // Horizontal COM: m, m/s, m/s².
+  Eigen::Vector2d p_W_com = Eigen::Vector2d::Zero(), v_W_com = Eigen::Vector2d::Zero(),
+                  a_W_com = Eigen::Vector2d::Zero();
+  // Pelvis (hip) height: m, m/s, m/s².
+  double z_W_pelvis = 0.9, vz_W_pelvis = 0.0, az_W_pelvis = 0.0;
+  // Desired orientations of pelvis, torso (chest) and head.
+  Eigen::Matrix3d R_W_pelvis = Eigen::Matrix3d::Identity(), R_W_torso = Eigen::Matrix3d::Identity(),
+                  R_W_head = Eigen::Matrix3d::Identity();
+  // Swing sole: m, m/s, m/s², and orientation (single support only).
+  Eigen::Vector3d p_W_swing = Eigen::Vector3d::Zero(), v_W_swing = Eigen::Vector3d::Zero(),
+                  a_W_swing = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_W_swing = Eigen::Matrix3d::Identity();
+  // Desired share of the vertical load on the left foot in double support (0..1).
+  double load_share_left = 0.5;
+};
+
+// Why a tick could not produce torques.
+enum class ControlStatus { Ok = 0, SingularContact, SingularTask, NonFinite };
+
+// What one tick produced.
+struct ControlResult {
+  // Joint torques τ, k, N·m (after the torque limits).
+  Eigen::VectorXd tau;
+  // Predicted contact wrench per foot [f (N); m (N·m) about the sole centre], W; zero when airborne.
+  std::array<Eigen::Matrix<double, 6, 1>, 2> wrench_pred;
+  // Stance-foot vertical moment of the task torque alone, and after the constraint, N·m.
+  double m_z_task = 0.0, m_z_pred = 0.0;
+  // Task errors: horizontal COM (m), swing sole position (m), orientations (rad).
+  double err_com = 0.0, err_swing_pos = 0.0, err_swing_ori = 0.0;
+  double err_pelvis_ori = 0.0, err_torso_ori = 0.0, err_head_ori = 0.0, err_pelvis_z = 0.0;
+  // Number of joints whose torque was clipped to its limit this tick.
+  int saturated = 0;
+  // Ok, or why not.
+  ControlStatus status = ControlStatus::Ok;
+};
+
+// Task-space quantities of one support mode, sized once (m task rows).
+struct ModeWorkspace;
+
+// The controller. Holds a reference to the robot view, which the caller updates each tick.
+class WholeBodyController {
+ public:
+  // `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric bounds.
+  WholeBodyController(const robot::RobotView& robot, const FrameIds& ids, const Eigen::VectorXd& q_nominal,
+                      const Eigen::VectorXd& torque_limit, const Gains& gains);
+  ~WholeBodyController();
+
+  // Sets how the stance foot's vertical moment is treated from the next tick on.
+  void setFootMomentPolicy(const FootMomentPolicy& policy) { moment_policy_ = policy; }
+  // The current foot-moment policy.
+  const FootMomentPolicy& footMomentPolicy() const { return moment_policy_; }
+
+  // One control tick for the robot's current state. Allocation-free.
+  const ControlResult& compute(const TaskReference& ref);
+
+  // The contact space of the last tick's support mode (for tests and diagnostics).
+  const ContactSpace& contactSpace(Support s) const;
+  // Task rows of a support mode: 12 in double support, 18 in single support.
+  static int taskRows(Support s) { return s == Support::Double ? 12 : 18; }
+  // Stacked task Jacobian J (m×n), J̇q̇ (m) and commanded ẍ_ref (m) of the last tick in mode s.
+  const Eigen::MatrixXd& taskJacobian(Support s) const;
+  const Eigen::VectorXd& taskBiasAcceleration(Support s) const;
+  const Eigen::VectorXd& taskAccelerationRef(Support s) const;
+  // J* (m×k) and N*ᵀ (k×k) of the last tick in mode s.
+  const Eigen::MatrixXd& taskJacobianStar(Support s) const;
+  const Eigen::MatrixXd& taskNullSpaceT(Support s) const;
+  // Predicted q̈ (n) for a torque τ (k) in mode s, from the last tick's contact space (eq. 2).
+  void predictAcceleration(Support s, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const;
+
+ private:
+  // Fills J, J̇q̇, ẍ_ref and the errors for the tasks of mode s.
+  void buildTasks(ModeWorkspace& w, const TaskReference& ref);
+  // Adds a double-support internal-force torque that moves the load toward the desired share.
+  void distributeLoad(ModeWorkspace& w, const TaskReference& ref);
+
+  const robot::RobotView& robot_;
+  FrameIds ids_;
+  Eigen::VectorXd q_nominal_, torque_limit_;
+  Gains gains_;
+  FootMomentPolicy moment_policy_;
+  int n_, k_;
+  std::array<std::unique_ptr<ModeWorkspace>, 3> modes_;
+  ControlResult result_;
+};
+
+}  // namespace armswing::wbc
