@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "experiment/standing_pose.hpp"
 
@@ -29,6 +30,34 @@ int jointQposAddress(const mjModel* m, const char* name) {
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 // The gait parameters a config asks for, given where the feet and COM start.
+// Swing-leg ZMP gain (s²). The swing leg, accelerating with its sole, shifts the whole-body ZMP
+// by −Σ m_i δz_i ẍ_i/(M g) + L̇_y/(M g). Modelled as a rigid leg pivoting about the hip: its COM
+// moves with the fraction f = |hip→leg COM|/|hip→sole| of the sole's acceleration a at depth
+// δz below the whole-body COM, and it spins at α = a/|hip→sole| with pitch inertia I about its
+// own COM. Per unit sole acceleration: (m_leg f δz + I/|hip→sole|)/(M g).
+double swingZmpGain(const mjModel* m, const mjData* d) {
+  const int thigh = mj_name2id(m, mjOBJ_BODY, "thigh_l");
+  const int sole = mj_name2id(m, mjOBJ_SITE, armswing::model::names::kSoleSiteL);
+  const Eigen::Vector3d p_hip = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * thigh);
+  const Eigen::Vector3d p_leg = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * thigh);
+  const Eigen::Vector3d p_sole = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * sole);
+  const Eigen::Vector3d p_com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com);
+  const double leg_length = (p_sole - p_hip).norm();
+  const double f = (p_leg - p_hip).norm() / leg_length;
+  // Pitch (W y) inertia of the leg's bodies about the leg COM.
+  double I_yy = 0.0;
+  for (int b = thigh; b < m->nbody && (b == thigh || m->body_parentid[b] >= thigh); ++b) {
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->ximat + 9 * b);
+    const Eigen::Vector3d I_principal = Eigen::Map<const Eigen::Vector3d>(m->body_inertia + 3 * b);
+    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b) - p_leg;
+    I_yy += (R * I_principal.asDiagonal() * R.transpose())(1, 1) + m->body_mass[b] * (r.x() * r.x() + r.z() * r.z());
+  }
+  const double m_leg = m->body_subtreemass[thigh];
+  const char* scale = std::getenv("ARMSWING_KAPPA_SCALE");
+  return (scale ? std::atof(scale) : 1.0) * (m_leg * f * (p_com.z() - p_leg.z()) + I_yy / leg_length) /
+         (m->body_subtreemass[0] * 9.81);
+}
+
 gait::GaitParams gaitParams(const Config& c, const Eigen::Vector3d& p_L, const Eigen::Vector3d& p_R,
                             const Eigen::Vector3d& p_com) {
   gait::GaitParams g;
@@ -74,9 +103,11 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   robot_ = std::make_unique<robot::RobotView>(m);
   robot_->update(d->qpos, d->qvel);
   const std::array<int, 2>& soles = world_->soleSites();
-  plan_ = std::make_unique<gait::GaitPlan>(
-      gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com()));
+  gait::GaitParams gp = gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com());
+  gp.swing_zmp_gain = swingZmpGain(m, d);
+  plan_ = std::make_unique<gait::GaitPlan>(gp);
   com_start_ = robot_->p_W_com().head<2>();
+  com_height_ = robot_->p_W_com().z();
   end_time_ = plan_->duration();
 
   wbc::FrameIds ids{{soles[0], soles[1]},
@@ -131,10 +162,11 @@ SessionStatus WalkSession::tick() {
   ref_.v_W_swing = sample_.v_W_swing;
   ref_.a_W_swing = sample_.a_W_swing;
   {
-    // Load share in double support: where the COM reference lies between the two soles.
+    // Load share in double support: where the reference ZMP (COM − z/g·a) lies between the soles.
     const Eigen::Vector2d pL = sample_.p_W_soleL.head<2>(), pR = sample_.p_W_soleR.head<2>();
     const Eigen::Vector2d LR = pL - pR;
-    ref_.load_share_left = std::clamp((sample_.p_W_com - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
+    const Eigen::Vector2d zmp = sample_.p_W_com - (com_height_ / 9.81) * sample_.a_W_com;
+    ref_.load_share_left = std::clamp((zmp - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
   }
   const wbc::ControlResult& res = controller_->compute(ref_);
   if (res.status != wbc::ControlStatus::Ok) {
@@ -163,7 +195,10 @@ SessionStatus WalkSession::tick() {
   r.z_W_pelvis = d->qpos[2];
   r.control = &res;
 
-  world_->step(res.tau);
+  if (!world_->step(res.tau, reason_)) {
+    status_ = SessionStatus::Failed;
+    return status_;
+  }
   r.wrench_meas = world_->measureFeet();
 
   for (const gait::Footstep& fs : plan_->footsteps()) {

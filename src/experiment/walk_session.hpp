@@ -94,6 +94,8 @@ class WalkSession {
   std::string reason_;
   double end_time_ = 0.0;
   double z_pelvis_ref_ = 0.0;
+  // Standing COM height, m (the ZMP's cart-table height).
+  double com_height_ = 0.0;
   int steps_completed_ = 0;
   Eigen::Vector2d com_start_ = Eigen::Vector2d::Zero();
   std::array<int, 2> qadr_shoulder_{}, qadr_hip_{};

@@ -91,20 +91,22 @@ GaitPlan::GaitPlan(const GaitParams& params) : params_(params) {
   }
   p_W_support_.push_back(0.5 * (p_W_soleL + p_W_soleR).head<2>());
 
-  if (p.type != GaitType::Dynamic) return;
-
-  // Dynamic: run the ZMP preview controller from rest at p_W_com0 over the whole plan.
-  const double n_real = std::ceil(duration_ / p.plan_dt - 1e-9) + 1.0;
-  require(n_real <= kMaxSamples, "gait.plan_dt", p.plan_dt,
-          "> 0 s and large enough for at most 1e7 samples over the plan");
-  const int n_samples = static_cast<int>(n_real);
-  const int n_preview = static_cast<int>(std::lround(p.preview_time / p.plan_dt));
+  // Run the ZMP preview controller from rest at p_W_com0 over the whole plan.
+  const double n_samples_real = std::ceil(duration_ / p.plan_dt - 1e-9) + 1.0;
+  const double n_preview_real = std::round(p.preview_time / p.plan_dt);
+  require(n_samples_real + n_preview_real <= kMaxSamples, "gait.plan_dt", p.plan_dt,
+          "large enough for at most 1e7 samples over the plan and preview_time");
+  const int n_samples = static_cast<int>(n_samples_real);
+  const int n_preview = static_cast<int>(n_preview_real);
   const ZmpPreview preview(p.com_height, p.plan_dt, n_preview);
   std::vector<double> zmp_x_m, zmp_y_m;
   zmp_x_m.reserve(static_cast<std::size_t>(n_samples + n_preview));
   zmp_y_m.reserve(static_cast<std::size_t>(n_samples + n_preview));
+  GaitSample feet;
   for (int k = 0; k < n_samples + n_preview; ++k) {
-    const Eigen::Vector2d p_W_zmp = zmpReference(phaseAt(std::min(k * p.plan_dt, duration_)));
+    const Phase phase = phaseAt(std::min(k * p.plan_dt, duration_));
+    feetAt(phase, feet);
+    const Eigen::Vector2d p_W_zmp = zmpReference(phase) - p.swing_zmp_gain * feet.a_W_swing.head<2>();
     zmp_x_m.push_back(p_W_zmp.x());
     zmp_y_m.push_back(p_W_zmp.y());
   }
@@ -142,20 +144,7 @@ Eigen::Vector2d GaitPlan::zmpReference(const Phase& phase) const noexcept {
   return p_W_from + phase.tau * (p_W_to - p_W_from);
 }
 
-void GaitPlan::staticCom(const Phase& phase, GaitSample& out) const noexcept {
-  const Eigen::Vector2d& p_W_to = p_W_support_[static_cast<std::size_t>(phase.index)];
-  out.p_W_com = p_W_to;
-  out.v_W_com.setZero();
-  out.a_W_com.setZero();
-  if (!phase.blending) return;
-  const Eigen::Vector2d delta_W = p_W_to - p_W_support_[static_cast<std::size_t>(phase.index - 1)];
-  const Profile s = minJerk(phase.tau);
-  out.p_W_com = p_W_to - (1.0 - s.value) * delta_W;
-  out.v_W_com = delta_W * (s.d_dtau / ds_time_);
-  out.a_W_com = delta_W * (s.d2_dtau2 / (ds_time_ * ds_time_));
-}
-
-void GaitPlan::dynamicCom(double t, GaitSample& out) const noexcept {
+void GaitPlan::comAt(double t, GaitSample& out) const noexcept {
   // Between samples the jerk is constant (that is the discrete model), so position is cubic,
   // velocity quadratic and acceleration linear, each consistent with the others.
   const double dt = params_.plan_dt;
@@ -170,10 +159,7 @@ void GaitPlan::dynamicCom(double t, GaitSample& out) const noexcept {
   out.a_W_com = com_a_[i] + tau * jerk;
 }
 
-void GaitPlan::sample(double t, GaitSample& out) const noexcept {
-  const bool beyond_end = t > duration_;
-  const double t_s = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, duration_);
-  const Phase phase = phaseAt(t_s);
+void GaitPlan::feetAt(const Phase& phase, GaitSample& out) const noexcept {
   const int steps = params_.steps;
   out.step_index = phase.index;
   out.support = Support::Double;
@@ -185,38 +171,38 @@ void GaitPlan::sample(double t, GaitSample& out) const noexcept {
     out.p_W_soleL = params_.p_W_soleL0;
     out.p_W_soleR = params_.p_W_soleR0;
     out.p_W_swing = p_W_liftoff_.front();
-  } else {
-    const bool resting = phase.index > steps;
-    const auto i = static_cast<std::size_t>(resting ? steps - 1 : phase.index - 1);
-    const Footstep& step = footsteps_[i];
-    const Eigen::Vector3d& p_W_stance = p_W_stance_[i];
-    out.p_W_swing = resting ? step.p_W_sole : p_W_liftoff_[i];
-    if (phase.single) {
-      out.support = step.left ? Support::Right : Support::Left;
-      const Eigen::Vector3d delta_W = step.p_W_sole - p_W_liftoff_[i];
-      const Profile s = minJerk(phase.tau);
-      const Profile b = swingBump(phase.tau);
-      const double h = params_.swing_height;
-      const double ss = ss_time_;
-      out.p_W_swing = p_W_liftoff_[i] + s.value * delta_W;
-      out.p_W_swing.z() += h * b.value;
-      out.v_W_swing = delta_W * (s.d_dtau / ss);
-      out.v_W_swing.z() += h * b.d_dtau / ss;
-      out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
-      out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
-    }
-    out.p_W_soleL = step.left ? out.p_W_swing : p_W_stance;
-    out.p_W_soleR = step.left ? p_W_stance : out.p_W_swing;
+    return;
   }
+  const bool resting = phase.index > steps;
+  const auto i = static_cast<std::size_t>(resting ? steps - 1 : phase.index - 1);
+  const Footstep& step = footsteps_[i];
+  const Eigen::Vector3d& p_W_stance = p_W_stance_[i];
+  out.p_W_swing = resting ? step.p_W_sole : p_W_liftoff_[i];
+  if (phase.single) {
+    out.support = step.left ? Support::Right : Support::Left;
+    const Eigen::Vector3d delta_W = step.p_W_sole - p_W_liftoff_[i];
+    const Profile s = swingAdvance(phase.tau);
+    const Profile b = swingBump(phase.tau);
+    const double h = params_.swing_height;
+    const double ss = ss_time_;
+    out.p_W_swing = p_W_liftoff_[i] + s.value * delta_W;
+    out.p_W_swing.z() += h * b.value;
+    out.v_W_swing = delta_W * (s.d_dtau / ss);
+    out.v_W_swing.z() += h * b.d_dtau / ss;
+    out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
+    out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
+  }
+  out.p_W_soleL = step.left ? out.p_W_swing : p_W_stance;
+  out.p_W_soleR = step.left ? p_W_stance : out.p_W_swing;
+}
 
-  // COM and ZMP references.
-  if (params_.type == GaitType::Dynamic) {
-    dynamicCom(t_s, out);
-    out.p_W_zmp = zmpReference(phase);
-  } else {
-    staticCom(phase, out);
-    out.p_W_zmp = out.p_W_com;
-  }
+void GaitPlan::sample(double t, GaitSample& out) const noexcept {
+  const bool beyond_end = t > duration_;
+  const double t_s = std::clamp(std::isnan(t) ? 0.0 : t, 0.0, duration_);
+  const Phase phase = phaseAt(t_s);
+  feetAt(phase, out);
+  comAt(t_s, out);
+  out.p_W_zmp = zmpReference(phase);
   if (beyond_end) {
     out.v_W_com.setZero();
     out.a_W_com.setZero();

@@ -44,6 +44,9 @@ struct GaitParams {
   Eigen::Vector3d p_W_soleR0{0.0, -0.09, 0.0};
   // Initial horizontal COM, W, m (usually the midpoint of the feet).
   Eigen::Vector2d p_W_com0{0.0, 0.0};
+  // Swing-leg correction of the planned ZMP, s²: the cart-table ZMP is planned at
+  // ZMP_ref − gain·a_swing, cancelling the CoP shift the swing leg's own acceleration causes.
+  double swing_zmp_gain = 0.0;
   // True: the right foot swings first.
   bool right_foot_first = true;
 };
@@ -120,14 +123,14 @@ class GaitPlan {
   Phase phaseAt(double t) const noexcept;
   // Reference ZMP (linear blends between support points), W, m.
   Eigen::Vector2d zmpReference(const Phase& phase) const noexcept;
-  // Static-gait COM (min-jerk blends between support points): position, velocity, acceleration.
-  void staticCom(const Phase& phase, GaitSample& out) const noexcept;
-  // Dynamic-gait COM at t (s) from the stored samples (exact constant-jerk interpolation).
-  void dynamicCom(double t, GaitSample& out) const noexcept;
+  // Feet at a phase: support, sole references and the swing trajectory.
+  void feetAt(const Phase& phase, GaitSample& out) const noexcept;
+  // COM at t (s) from the stored samples (exact constant-jerk interpolation).
+  void comAt(double t, GaitSample& out) const noexcept;
 
   GaitParams params_;
   std::vector<Footstep> footsteps_;
-  // Per step k (stored at k-1): sole of the stance foot, and of the swing foot before liftoff, W, m.
+  // Per step k (stored at k-1): stance sole, and swing sole before liftoff, W, m.
   std::vector<Eigen::Vector3d> p_W_stance_, p_W_liftoff_;
   // Support point i = 0..steps+1: initial COM, step k's stance sole centre, final feet midpoint.
   // The COM (static) and ZMP (dynamic) rest on these and blend between them in double support.
@@ -135,7 +138,7 @@ class GaitPlan {
   // Double- and single-support durations of one step, s.
   double ds_time_ = 0.0;
   double ss_time_ = 0.0;
-  // Dynamic gait: horizontal COM samples every plan_dt: position, velocity, acceleration, W.
+  // Horizontal COM samples every plan_dt: position, velocity, acceleration, W.
   std::vector<Eigen::Vector2d> com_p_, com_v_, com_a_;
   double duration_ = 0.0;
 };

@@ -21,13 +21,21 @@ inline Profile minJerk(double tau) noexcept {
           60.0 * t * (1.0 - 3.0 * t + 2.0 * t2)};
 }
 
-// Swing bump b(tau) = 64 tau^3 (1 - tau)^3: peak 1 at tau = 0.5, zero value, velocity and
-// acceleration at both ends. tau is clamped to [0, 1].
+// Swing bump b(tau) = 16 tau^2 (1 - tau)^2: peak 1 at tau = 0.5, zero value and velocity at both
+// ends. Its acceleration at the ends is not zero: the sole leaves the floor and lands decisively
+// (upward curvature), instead of grazing it. tau is clamped to [0, 1].
 inline Profile swingBump(double tau) noexcept {
   const double t = tau < 0.0 ? 0.0 : (tau > 1.0 ? 1.0 : tau);
   const double u = 1.0 - t;
-  return {64.0 * t * t * t * u * u * u, 192.0 * t * t * u * u * (1.0 - 2.0 * t),
-          384.0 * t * u * (1.0 - 5.0 * t + 5.0 * t * t)};
+  return {16.0 * t * t * u * u, 32.0 * t * u * (1.0 - 2.0 * t), 32.0 * (1.0 - 6.0 * t + 6.0 * t * t)};
+}
+
+// Horizontal swing blend: min-jerk over the middle of the swing, [lift, 1 - lift], so the sole
+// rises before it moves and is down before it stops. tau is clamped to [0, 1].
+inline Profile swingAdvance(double tau, double lift = 0.08) noexcept {
+  const double scale = 1.0 / (1.0 - 2.0 * lift);
+  const Profile s = minJerk((tau - lift) * scale);
+  return {s.value, s.d_dtau * scale, s.d2_dtau2 * scale * scale};
 }
 
 }  // namespace armswing::gait

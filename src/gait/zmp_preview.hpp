@@ -42,12 +42,15 @@ class ZmpPreview {
   int riccatiIterations() const noexcept { return riccati_iterations_; }
 
  private:
+  // Cart-table model: state transition, jerk input and ZMP output row.
   Eigen::Matrix3d a_;
   Eigen::Vector3d b_;
   Eigen::RowVector3d c_;
+  // Integral gain, state gain and preview gains (Gd(1..N) at 0..N-1).
   double g_i_ = 0.0;
   Eigen::RowVector3d g_x_;
   std::vector<double> g_d_;
+  // Riccati iterations it took to converge.
   int riccati_iterations_ = 0;
 };
 

@@ -26,16 +26,31 @@ World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(mod
   floor_geom_ = requireId(m, mjOBJ_GEOM, names::kFloorGeom);
   pelvis_body_ = requireId(m, mjOBJ_BODY, names::kPelvis);
   m->opt.timestep = options.timestep;
+  // Stiff, non-creeping friction: elliptic cones, friction impedance above the normal one, and
+  // MuJoCo's no-slip post-solve (soft friction otherwise lets a loaded foot creep by mm/s).
+  m->opt.cone = mjCONE_ELLIPTIC;
+  m->opt.impratio = 10;
+  m->opt.noslip_iterations = 10;
   // MuJoCo mixes the two geoms' friction by taking the maximum; set both sides.
   for (int g : {floor_geom_, foot_geom_[0], foot_geom_[1]}) m->geom_friction[3 * g] = options.friction;
   data_.reset(mj_makeData(m));
   mj_forward(m, data_.get());
 }
 
-void World::step(const Eigen::VectorXd& tau) {
+bool World::step(const Eigen::VectorXd& tau, std::string& error) {
   mjData* d = data_.get();
   for (int i = 0; i < model_->nu; ++i) d->ctrl[i] = tau[i];
+  const double t = d->time;
+  const int bad_before = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number +
+                         d->warning[mjWARN_BADQVEL].number + d->warning[mjWARN_BADCTRL].number;
   mj_step(model_.get(), d);
+  const int bad_after = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number +
+                        d->warning[mjWARN_BADQVEL].number + d->warning[mjWARN_BADCTRL].number;
+  if (bad_after != bad_before) {
+    error = "MuJoCo found the state unstable (bad qpos/qvel/qacc/ctrl) at t = " + std::to_string(t) + " s";
+    return false;
+  }
+  return true;
 }
 
 std::array<FootWrench, 2> World::measureFeet() const {

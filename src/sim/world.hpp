@@ -53,8 +53,9 @@ class World {
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
 
-  // Applies joint torques (k, N·m) and advances one timestep.
-  void step(const Eigen::VectorXd& tau);
+  // Applies joint torques (k, N·m) and advances one timestep. Returns false, with the reason in
+  // `error`, if MuJoCo found the state unstable (it then resets its data, so the run must end).
+  bool step(const Eigen::VectorXd& tau, std::string& error);
 
   // Measured ground wrench on [left, right] foot from the current contacts.
   std::array<FootWrench, 2> measureFeet() const;

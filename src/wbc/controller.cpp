@@ -191,9 +191,10 @@ void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& 
   Eigen::Matrix<double, 12, 1> residual = w.lambda;  // λ − λ_des
   residual.segment<3>(0) -= share * f_net;
   residual.segment<3>(6) -= (1.0 - share) * f_net;
-  // Weights: forces (1/N²) and moments (1/(N·m)²) balanced by a 0.1 m lever.
+  // Weights: the vertical split matters most (it decides which foot can lift off); tangential
+  // internal forces and yaw moments should vanish; tilting moments (CoP offsets) are left free.
   Eigen::Matrix<double, 12, 1> weight;
-  weight << 1, 1, 1, 100, 100, 100, 1, 1, 1, 100, 100, 100;
+  weight << 1, 1, 10, 0.01, 0.01, 1, 1, 1, 10, 0.01, 0.01, 1;
   const Eigen::Matrix<double, 12, 6> WZ = weight.asDiagonal() * w.Z;
   const Eigen::Matrix<double, 6, 6> H = w.Z.transpose() * WZ;
   const Eigen::Matrix<double, 6, 1> y = H.llt().solve(WZ.transpose() * residual);

@@ -108,8 +108,8 @@ TEST_P(DynamicGait, ComMovesForwardAndEndsAtRestOnTheFinalMidpoint) {
   for (double t = 0.0; t <= plan.duration(); t += 0.002) {
     min_vx = std::min(min_vx, at(plan, t).v_W_com.x());
   }
-  // Never walks backwards by more than a few mm/s (the preview's slight wind-up).
-  EXPECT_GT(min_vx, -0.01);
+  // Never walks backwards.
+  EXPECT_GT(min_vx, -1e-4);
   const GaitSample end = at(plan, plan.duration());
   const Footstep& last = plan.footsteps().back();
   const Footstep& before_last = plan.footsteps()[plan.footsteps().size() - 2];

@@ -75,7 +75,8 @@ TEST(GaitPlan, LeftFootFirstFlipsTheSequence) {
   const GaitPlan plan(p);
   for (int k = 1; k <= p.steps; ++k) {
     EXPECT_EQ(plan.footsteps()[static_cast<std::size_t>(k - 1)].left, k % 2 == 1);
-    const GaitSample ss_mid = at(plan, plan.footsteps()[static_cast<std::size_t>(k - 1)].t_liftoff + 0.1);
+    const Footstep& f = plan.footsteps()[static_cast<std::size_t>(k - 1)];
+    const GaitSample ss_mid = at(plan, f.t_liftoff + 0.1);
     EXPECT_EQ(ss_mid.support, k % 2 == 1 ? Support::Right : Support::Left);
   }
 }
@@ -264,6 +265,7 @@ TEST(GaitPlan, RejectsInvalidParametersNamingTheKey) {
   p = good; p.stand_time = -1.0; expectRejected(p, "gait.stand_time");
   p = good; p.rest_time = -1.0; expectRejected(p, "gait.rest_time");
   p = good; p.preview_time = -1.0; expectRejected(p, "gait.preview_time");
+  p = good; p.type = GaitType::Dynamic; p.plan_dt = 1e-7; expectRejected(p, "gait.plan_dt");
   // Zero step length (walking in place) and zero swing height are allowed.
   p = good; p.step_length = 0.0; p.swing_height = 0.0;
   EXPECT_NO_THROW(GaitPlan{p});
