@@ -191,10 +191,12 @@ void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& 
   Eigen::Matrix<double, 12, 1> residual = w.lambda;  // λ − λ_des
   residual.segment<3>(0) -= share * f_net;
   residual.segment<3>(6) -= (1.0 - share) * f_net;
-  // Weights: the vertical split matters most (it decides which foot can lift off); tangential
-  // internal forces and yaw moments should vanish; tilting moments (CoP offsets) are left free.
+  // Weights: forces 1/N²; moments 1/(N·m)² scaled by 1/(share + 0.05)² per foot, so a lightly
+  // loaded foot (just landed, about to lift) is asked for almost no moment: its CoP stays inside.
+  const auto momentWeight = [](double s) { return 1.0 / ((s + 0.05) * (s + 0.05)); };
+  const double wL = momentWeight(share), wR = momentWeight(1.0 - share);
   Eigen::Matrix<double, 12, 1> weight;
-  weight << 1, 1, 10, 0.01, 0.01, 1, 1, 1, 10, 0.01, 0.01, 1;
+  weight << 1, 1, 1, wL, wL, wL, 1, 1, 1, wR, wR, wR;
   const Eigen::Matrix<double, 12, 6> WZ = weight.asDiagonal() * w.Z;
   const Eigen::Matrix<double, 6, 6> H = w.Z.transpose() * WZ;
   const Eigen::Matrix<double, 6, 1> y = H.llt().solve(WZ.transpose() * residual);
