@@ -86,8 +86,12 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   const mjModel* m = world_->model();
   mjData* d = world_->data();
 
-  // Quiet standing: feet at ±width/2, knees bent to the configured leg extension.
-  z_pelvis_ref_ = human_.ankle_height_m + config.gait.leg_extension * human_.leg_length_m;
+  // Quiet standing: feet at ±width/2, knees bent to the configured leg extension, and low enough
+  // that in double support, feet a step length apart, each knee keeps 3% of its length in reserve.
+  const double reach = 0.97 * human_.leg_length_m;
+  const double half_step = 0.5 * config.gait.step_length;
+  z_pelvis_ref_ = human_.ankle_height_m + std::min(config.gait.leg_extension * human_.leg_length_m,
+                                                   std::sqrt(reach * reach - half_step * half_step));
   StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
                         Eigen::Vector3d(0, -0.5 * config.gait.step_width, 0), z_pelvis_ref_};
   for (int i = 0; i < m->nu; ++i) d->qpos[7 + i] = human_.joints[i].nominal_rad;

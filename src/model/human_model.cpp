@@ -184,7 +184,7 @@ std::vector<JointSpec> jointSpecs(double torque_scale) {
   };
   const Base leg[] = {{"hip_flex", -30, 120, 250, 0}, {"hip_add", -45, 30, 200, 0},
                       {"hip_rot", -45, 45, 100, 0},   {"knee", -5, 150, 250, 0},
-                      {"ankle_flex", -50, 30, 200, 0}, {"ankle_inv", -35, 25, 100, 0}};
+                      {"ankle_flex", -50, 40, 200, 0}, {"ankle_inv", -25, 35, 100, 0}};
   const Base spine[] = {{"lumbar_flex", -30, 60, 250, 0}, {"lumbar_bend", -30, 30, 250, 0},
                         {"lumbar_rot", -40, 40, 150, 0},  {"neck_flex", -60, 70, 50, 0},
                         {"neck_bend", -45, 45, 50, 0},    {"neck_rot", -80, 80, 50, 0}};
