@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "experiment/standing_pose.hpp"
@@ -87,9 +88,10 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   mjData* d = world_->data();
 
   // Quiet standing: feet at ±width/2, knees bent to the configured leg extension, and low enough
-  // that in double support, feet a step length apart, each knee keeps 3% of its length in reserve.
+  // that the rear knee keeps 3% of its length in reserve at toe-off, when the planned COM (and the
+  // pelvis) is about 0.75 step lengths ahead of the rear foot.
   const double reach = 0.97 * human_.leg_length_m;
-  const double half_step = 0.5 * config.gait.step_length;
+  const double half_step = 0.75 * config.gait.step_length;
   z_pelvis_ref_ = human_.ankle_height_m + std::min(config.gait.leg_extension * human_.leg_length_m,
                                                    std::sqrt(reach * reach - half_step * half_step));
   StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
@@ -138,12 +140,81 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   ref_.z_W_pelvis = robot_->p_W_body(ids.pelvis).z();
   ref_.R_W_swing = Eigen::Matrix3d::Identity();
 
+  // Multibody ZMP correction: dry-run the controller on its own model, and move the planned
+  // cart-table ZMP by the CoP error it predicts, until the whole-body CoP follows ZMP_ref.
+  for (int iter = 0; iter < kZmpCorrectionIterations; ++iter) {
+    const std::vector<Eigen::Vector2d> error = dryRunCopError(d->qpos);
+    gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
+    zmp_dry_run_error_ = 0.0;
+    for (size_t k = 0; k < error.size(); ++k) {
+      gp.zmp_offset[k] -= error[k];
+      zmp_dry_run_error_ = std::max(zmp_dry_run_error_, error[k].norm());
+    }
+    if (std::getenv("ARMSWING_DEBUG")) {
+      std::fprintf(stderr, "dry run %d: %zu samples, max CoP error %.4f m\n", iter, error.size(), zmp_dry_run_error_);
+      for (size_t k = 400; k < 600 && k < error.size(); k += 5) std::fprintf(stderr, "  t=%.3f err %.4f %.4f\n", k * 0.005, error[k].x(), error[k].y());
+    }
+    plan_ = std::make_unique<gait::GaitPlan>(gp);
+  }
+  robot_->update(d->qpos, d->qvel);
+
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
   foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
 }
 
 WalkSession::~WalkSession() = default;
+
+void WalkSession::fillReference(double t) {
+  plan_->sample(t, sample_);
+  ref_.support = toWbc(sample_.support);
+  ref_.p_W_com = sample_.p_W_com;
+  ref_.v_W_com = sample_.v_W_com;
+  ref_.a_W_com = sample_.a_W_com;
+  ref_.p_W_swing = sample_.p_W_swing;
+  ref_.v_W_swing = sample_.v_W_swing;
+  ref_.a_W_swing = sample_.a_W_swing;
+  {
+    // Load share in double support: where the reference ZMP lies between the soles. It blends
+    // from the old stance foot to the new one, so the foot about to lift carries nothing at the
+    // end of double support and the one just landed carries nothing at its start.
+    const Eigen::Vector2d pL = sample_.p_W_soleL.head<2>(), pR = sample_.p_W_soleR.head<2>();
+    const Eigen::Vector2d LR = pL - pR;
+    ref_.load_share_left = std::clamp((sample_.p_W_zmp - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
+  }
+}
+
+std::vector<Eigen::Vector2d> WalkSession::dryRunCopError(const mjtNum* qpos0) {
+  const mjModel* m = world_->model();
+  std::vector<double> q(qpos0, qpos0 + m->nq), v(m->nv, 0.0);
+  Eigen::VectorXd qdd(m->nv);
+  const double dt = config_.sim.timestep, plan_dt = plan_->params().plan_dt;
+  std::vector<Eigen::Vector2d> error;
+  const int ticks = static_cast<int>(std::ceil(plan_->duration() / dt));
+  for (int i = 0; i <= ticks; ++i) {
+    const double t = i * dt;
+    robot_->update(q.data(), v.data());
+    fillReference(t);
+    const wbc::ControlResult& res = controller_->compute(ref_);
+    if (res.status != wbc::ControlStatus::Ok) break;
+    // Sample the predicted whole-body CoP every plan_dt.
+    if (static_cast<double>(error.size()) * plan_dt <= t + 1e-9) {
+      Eigen::Vector3d f = Eigen::Vector3d::Zero(), mo = Eigen::Vector3d::Zero();
+      for (int foot = 0; foot < 2; ++foot) {
+        const Eigen::Vector3d p = robot_->p_W_site(world_->soleSites()[foot]);
+        const Eigen::Vector3d fi = res.wrench_pred[foot].head<3>();
+        f += fi;
+        mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
+      }
+      const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
+      error.push_back(cop - sample_.p_W_zmp);
+    }
+    controller_->predictAcceleration(ref_.support, res.tau, qdd);
+    for (int j = 0; j < m->nv; ++j) v[j] += dt * qdd[j];
+    mj_integratePos(m, q.data(), v.data(), dt);
+  }
+  return error;
+}
 
 SessionStatus WalkSession::tick() {
   if (status_ != SessionStatus::Running) return status_;
@@ -157,21 +228,7 @@ SessionStatus WalkSession::tick() {
     return status_;
   }
 
-  plan_->sample(t, sample_);
-  ref_.support = toWbc(sample_.support);
-  ref_.p_W_com = sample_.p_W_com;
-  ref_.v_W_com = sample_.v_W_com;
-  ref_.a_W_com = sample_.a_W_com;
-  ref_.p_W_swing = sample_.p_W_swing;
-  ref_.v_W_swing = sample_.v_W_swing;
-  ref_.a_W_swing = sample_.a_W_swing;
-  {
-    // Load share in double support: where the reference ZMP (COM − z/g·a) lies between the soles.
-    const Eigen::Vector2d pL = sample_.p_W_soleL.head<2>(), pR = sample_.p_W_soleR.head<2>();
-    const Eigen::Vector2d LR = pL - pR;
-    const Eigen::Vector2d zmp = sample_.p_W_com - (com_height_ / 9.81) * sample_.a_W_com;
-    ref_.load_share_left = std::clamp((zmp - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
-  }
+  fillReference(t);
   const wbc::ControlResult& res = controller_->compute(ref_);
   if (res.status != wbc::ControlStatus::Ok) {
     status_ = SessionStatus::Failed;

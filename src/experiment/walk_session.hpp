@@ -77,10 +77,21 @@ class WalkSession {
   sim::World& world() { return *world_; }
   wbc::WholeBodyController& controller() { return *controller_; }
   const robot::RobotView& robot() const { return *robot_; }
+  // Largest CoP error (m) the last dry run predicted, before its correction was applied.
+  double zmpDryRunError() const { return zmp_dry_run_error_; }
   // Horizontal COM at the start, m.
   const Eigen::Vector2d& comStart() const { return com_start_; }
 
  private:
+  // Samples the plan at t into sample_ and the controller reference ref_.
+  void fillReference(double t);
+  // Runs the controller along the plan on its own model (ideal contacts, state integrated from
+  // qpos0 at rest) and returns, every plan_dt, predicted whole-body CoP − reference ZMP, W, m.
+  std::vector<Eigen::Vector2d> dryRunCopError(const mjtNum* qpos0);
+
+  // Dry-run passes that refine the planned ZMP.
+  static constexpr int kZmpCorrectionIterations = 3;
+
   Config config_;
   model::HumanModel human_;
   std::unique_ptr<sim::World> world_;
@@ -94,6 +105,7 @@ class WalkSession {
   std::string reason_;
   double end_time_ = 0.0;
   double z_pelvis_ref_ = 0.0;
+  double zmp_dry_run_error_ = 0.0;
   // Standing COM height, m (the ZMP's cart-table height).
   double com_height_ = 0.0;
   int steps_completed_ = 0;

@@ -106,7 +106,8 @@ GaitPlan::GaitPlan(const GaitParams& params) : params_(params) {
   for (int k = 0; k < n_samples + n_preview; ++k) {
     const Phase phase = phaseAt(std::min(k * p.plan_dt, duration_));
     feetAt(phase, feet);
-    const Eigen::Vector2d p_W_zmp = zmpReference(phase) - p.swing_zmp_gain * feet.a_W_swing.head<2>();
+    Eigen::Vector2d p_W_zmp = zmpReference(phase) - p.swing_zmp_gain * feet.a_W_swing.head<2>();
+    if (static_cast<std::size_t>(k) < p.zmp_offset.size()) p_W_zmp += p.zmp_offset[static_cast<std::size_t>(k)];
     zmp_x_m.push_back(p_W_zmp.x());
     zmp_y_m.push_back(p_W_zmp.y());
   }
@@ -210,6 +211,12 @@ void GaitPlan::sample(double t, GaitSample& out) const noexcept {
 }
 
 double GaitPlan::duration() const noexcept { return duration_; }
+
+Eigen::Vector2d GaitPlan::cartZmp(double t) const noexcept {
+  GaitSample s;
+  comAt(std::clamp(std::isnan(t) ? 0.0 : t, 0.0, duration_), s);
+  return s.p_W_com - (params_.com_height / 9.81) * s.a_W_com;
+}
 
 double GaitPlan::plannedDistance() const noexcept {
   return p_W_support_.back().x() - params_.p_W_com0.x();

@@ -47,6 +47,10 @@ struct GaitParams {
   // Swing-leg correction of the planned ZMP, s²: the cart-table ZMP is planned at
   // ZMP_ref − gain·a_swing, cancelling the CoP shift the swing leg's own acceleration causes.
   double swing_zmp_gain = 0.0;
+  // Further correction of the planned (cart-table) ZMP, W, m, sampled every plan_dt from t = 0
+  // (missing samples count as zero): the cart-table ZMP is planned at ZMP_ref + offset. Callers
+  // fill it from a whole-body dry run, so the multibody CoP lands on ZMP_ref.
+  std::vector<Eigen::Vector2d> zmp_offset;
   // True: the right foot swings first.
   bool right_foot_first = true;
 };
@@ -74,7 +78,7 @@ struct GaitSample {
   Eigen::Vector2d p_W_com = Eigen::Vector2d::Zero();
   Eigen::Vector2d v_W_com = Eigen::Vector2d::Zero();
   Eigen::Vector2d a_W_com = Eigen::Vector2d::Zero();
-  // Reference ZMP, W, m (dynamic walking; for static walking the COM reference).
+  // Reference ZMP (where the CoP should be), W, m.
   Eigen::Vector2d p_W_zmp = Eigen::Vector2d::Zero();
   // Swing sole-centre reference (valid in single support), W: m, m/s, m/s^2.
   Eigen::Vector3d p_W_swing = Eigen::Vector3d::Zero();
@@ -96,6 +100,9 @@ class GaitPlan {
 
   // Total planned time: stand, all steps, final double support and rest, s.
   double duration() const noexcept;
+
+  // Cart-table ZMP the COM plan realizes at t: p − (z_c/g)·a, W, m.
+  Eigen::Vector2d cartZmp(double t) const noexcept;
 
   // Planned forward travel of the COM from start to rest, m.
   double plannedDistance() const noexcept;

@@ -32,7 +32,7 @@ inline Profile swingBump(double tau) noexcept {
 
 // Horizontal swing blend: min-jerk over the middle of the swing, [lift, 1 - lift], so the sole
 // rises before it moves and is down before it stops. tau is clamped to [0, 1].
-inline Profile swingAdvance(double tau, double lift = 0.08) noexcept {
+inline Profile swingAdvance(double tau, double lift = 0.0) noexcept {
   const double scale = 1.0 / (1.0 - 2.0 * lift);
   const Profile s = minJerk((tau - lift) * scale);
   return {s.value, s.d_dtau * scale, s.d2_dtau2 * scale * scale};
