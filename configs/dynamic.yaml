@@ -5,7 +5,6 @@
 #   half period 0.5 s        = one step: double support + single support
 #   double:single = 1:9      -> double_support_ratio 0.1 (0.05 s double, 0.45 s single)
 #   16 steps of 0.3 m, sole centres 0.18 m apart, swing sole lifted 5 cm
-#   stand_time 2.0 s: the ZMP preview needs time to shift the COM over the first stance foot
 #   stance-foot vertical moment left free (no yaw-moment constraint)
 # Keys not listed keep their defaults; `armswing walk --help` lists every key.
 gait:
@@ -16,6 +15,5 @@ gait:
   half_period: 0.5         # s
   double_support_ratio: 0.1
   swing_height: 0.05       # m
-  stand_time: 2.0          # s
 control:
   foot_moment: free

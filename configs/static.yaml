@@ -1,7 +1,8 @@
 # Static walking preset (the paper's slow gait).
 #
-# The centre of mass stays above the support polygon at every instant, so the walk
-# is statically stable and can be paused anywhere.
+# Slow enough that the centre of mass comes to rest above the stance foot in single
+# support; it moves from foot to foot in and around double support (ZMP preview control
+# keeps the CoP inside the feet while it does).
 #   half period 2.0 s        = one step: double support + single support
 #   double:single = 2:3      -> double_support_ratio 0.4 (0.8 s double, 1.2 s single)
 #   8 steps of 0.25 m, sole centres 0.18 m apart, swing sole lifted 5 cm

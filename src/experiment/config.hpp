@@ -41,9 +41,9 @@ struct Config {
     // gait.swing_height: peak swing-sole lift, m.
     double swing_height = 0.05;
     // gait.stand_time: quiet standing before the first step, s.
-    double stand_time = 1.0;
+    double stand_time = 2.0;
     // gait.rest_time: quiet standing after the last step, s.
-    double rest_time = 1.0;
+    double rest_time = 1.5;
     // gait.leg_extension: hip-ankle distance over straight leg length while walking (knees bent).
     double leg_extension = 0.92;
   } gait;

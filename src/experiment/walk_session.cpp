@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "experiment/standing_pose.hpp"
 
@@ -54,8 +55,7 @@ double swingZmpGain(const mjModel* m, const mjData* d) {
     I_yy += (R * I_principal.asDiagonal() * R.transpose())(1, 1) + m->body_mass[b] * (r.x() * r.x() + r.z() * r.z());
   }
   const double m_leg = m->body_subtreemass[thigh];
-  const char* scale = std::getenv("ARMSWING_KAPPA_SCALE");
-  return (scale ? std::atof(scale) : 1.0) * (m_leg * f * (p_com.z() - p_leg.z()) + I_yy / leg_length) /
+  return (m_leg * f * (p_com.z() - p_leg.z()) + I_yy / leg_length) /
          (m->body_subtreemass[0] * 9.81);
 }
 
@@ -141,19 +141,23 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   ref_.R_W_swing = Eigen::Matrix3d::Identity();
 
   // Multibody ZMP correction: dry-run the controller on its own model, and move the planned
-  // cart-table ZMP by the CoP error it predicts, until the whole-body CoP follows ZMP_ref.
-  for (int iter = 0; iter < kZmpCorrectionIterations; ++iter) {
+  // cart-table ZMP by the CoP error it predicts, until the whole-body CoP follows ZMP_ref. Every
+  // corrected plan is dry-run again; one that makes the error larger is not kept.
+  gait::GaitParams best = gp;
+  zmp_dry_run_error_ = std::numeric_limits<double>::infinity();
+  for (int iter = 0; iter <= kZmpCorrectionIterations; ++iter) {
     const std::vector<Eigen::Vector2d> error = dryRunCopError(d->qpos);
+    double max_error = error.empty() ? std::numeric_limits<double>::infinity() : 0.0;
+    for (const Eigen::Vector2d& e : error) max_error = std::max(max_error, e.norm());
+    if (!(max_error < zmp_dry_run_error_)) {
+      plan_ = std::make_unique<gait::GaitPlan>(best);
+      break;
+    }
+    zmp_dry_run_error_ = max_error;
+    best = gp;
+    if (iter == kZmpCorrectionIterations) break;
     gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
-    zmp_dry_run_error_ = 0.0;
-    for (size_t k = 0; k < error.size(); ++k) {
-      gp.zmp_offset[k] -= error[k];
-      zmp_dry_run_error_ = std::max(zmp_dry_run_error_, error[k].norm());
-    }
-    if (std::getenv("ARMSWING_DEBUG")) {
-      std::fprintf(stderr, "dry run %d: %zu samples, max CoP error %.4f m\n", iter, error.size(), zmp_dry_run_error_);
-      for (size_t k = 400; k < 600 && k < error.size(); k += 5) std::fprintf(stderr, "  t=%.3f err %.4f %.4f\n", k * 0.005, error[k].x(), error[k].y());
-    }
+    for (size_t k = 0; k < error.size(); ++k) gp.zmp_offset[k] -= error[k];
     plan_ = std::make_unique<gait::GaitPlan>(gp);
   }
   robot_->update(d->qpos, d->qvel);

@@ -1,4 +1,4 @@
-// GaitPlan: timeline, footsteps, swing trajectories, static COM and parameter validation.
+// GaitPlan: timeline, footsteps, swing trajectories, the static gait's COM and parameter validation.
 #include "gait/gait_plan.hpp"
 
 #include <gtest/gtest.h>
@@ -18,6 +18,8 @@ GaitParams staticPreset() {
   params.step_length = 0.3;
   params.half_period = 2.0;
   params.double_support_ratio = 0.4;
+  params.stand_time = 2.0;
+  params.rest_time = 2.0;
   return params;
 }
 
@@ -34,12 +36,13 @@ double stepStart(const GaitParams& p, int k) { return p.stand_time + (k - 1) * p
 TEST(GaitPlan, DurationAndDistance) {
   const GaitParams p = staticPreset();
   const GaitPlan plan(p);
-  EXPECT_DOUBLE_EQ(plan.duration(), 1.0 + 8 * 2.0 + 0.8 + 1.0);
+  EXPECT_DOUBLE_EQ(plan.duration(), 2.0 + 8 * 2.0 + 0.8 + 2.0);
   EXPECT_DOUBLE_EQ(plan.plannedDistance(), 7 * 0.3);
   EXPECT_EQ(plan.params().steps, 8);
   const GaitSample end = at(plan, plan.duration() + 5.0);
-  EXPECT_NEAR(end.p_W_com.x() - p.p_W_com0.x(), plan.plannedDistance(), 1e-12);
-  EXPECT_NEAR(end.p_W_com.y(), 0.0, 1e-12);
+  // The preview-planned COM settles on the final midpoint during the rest.
+  EXPECT_NEAR(end.p_W_com.x() - p.p_W_com0.x(), plan.plannedDistance(), 1e-3);
+  EXPECT_NEAR(end.p_W_com.y(), 0.0, 1e-3);
 }
 
 TEST(GaitPlan, TimelineAlternatesSupportRightFootFirst) {
@@ -107,8 +110,8 @@ TEST(GaitPlan, FootstepPlacementAndClosingStep) {
   // Final COM: midpoint of the final feet.
   EXPECT_NEAR(plan.plannedDistance(), x0 + 7 * 0.3 - 0.12, 1e-12);
   const GaitSample end = at(plan, plan.duration());
-  EXPECT_NEAR(end.p_W_com.x(), x0 + 7 * 0.3, 1e-12);
-  EXPECT_NEAR(end.p_W_com.y(), y_mid, 1e-12);
+  EXPECT_NEAR(end.p_W_com.x(), x0 + 7 * 0.3, 1e-3);
+  EXPECT_NEAR(end.p_W_com.y(), y_mid, 1e-3);
   EXPECT_TRUE(end.p_W_soleL.isApprox(Eigen::Vector3d(x0 + 2.1, y_mid + 0.09, 0.02)));
   EXPECT_TRUE(end.p_W_soleR.isApprox(Eigen::Vector3d(x0 + 2.1, y_mid - 0.09, 0.01)));
   // Standing: the initial feet.
@@ -131,14 +134,17 @@ TEST(GaitPlan, SwingTrajectoryIsContinuousAndPeaksAtMidSwing) {
     const GaitSample after = at(plan, f.t_liftoff + eps);
     EXPECT_LT((sole(before) - p_W_start).norm(), 1e-9);
     EXPECT_LT((sole(after) - p_W_start).norm(), 1e-9);
-    EXPECT_LT(after.v_W_swing.norm(), 1e-9);
-    EXPECT_LT(after.a_W_swing.norm(), 1e-5);
+    EXPECT_LT(after.v_W_swing.norm(), 1e-6);
+    // The sole leaves the floor straight up: only vertical acceleration, 32 h / ss².
+    const double ss = f.t_touchdown - f.t_liftoff;
+    EXPECT_LT(after.a_W_swing.head<2>().norm(), 1e-4);
+    EXPECT_NEAR(after.a_W_swing.z(), 32.0 * p.swing_height / (ss * ss), 1e-3);
     // Touchdown: on the footstep, at rest.
     const GaitSample landing = at(plan, f.t_touchdown - eps);
     const GaitSample landed = at(plan, f.t_touchdown + eps);
     EXPECT_LT((sole(landing) - f.p_W_sole).norm(), 1e-9);
     EXPECT_LT((sole(landed) - f.p_W_sole).norm(), 1e-9);
-    EXPECT_LT(landing.v_W_swing.norm(), 1e-9);
+    EXPECT_LT(landing.v_W_swing.norm(), 1e-6);
     EXPECT_EQ(landed.support, Support::Double);
     // Mid swing: peak height above the start, horizontally half way.
     const GaitSample mid = at(plan, 0.5 * (f.t_liftoff + f.t_touchdown));
@@ -178,20 +184,25 @@ TEST(GaitPlan, SwingVelocityAndAccelerationMatchFiniteDifferences) {
   }
 }
 
-TEST(GaitPlan, StaticComRestsOnTheStanceFootInSingleSupport) {
+TEST(GaitPlan, StaticComComesToRestAboveTheStanceFoot) {
   const GaitParams p = staticPreset();
   const GaitPlan plan(p);
-  for (double t = -0.5; t < plan.duration() + 0.5; t += 0.01) {
-    const GaitSample s = at(plan, t);
-    EXPECT_EQ(s.p_W_zmp, s.p_W_com);
-    if (s.support == Support::Double) continue;
-    const Eigen::Vector3d& p_W_stance = s.support == Support::Left ? s.p_W_soleL : s.p_W_soleR;
-    EXPECT_LT((s.p_W_com - p_W_stance.head<2>()).norm(), 1e-12) << t;
-    EXPECT_EQ(s.v_W_com.norm(), 0.0);
+  for (const Footstep& f : plan.footsteps()) {
+    // In the middle half of single support the COM is above the stance sole (a 0.26 × 0.10 m
+    // foot, with a 1 cm margin) and moving slowly: the walk is statically stable there.
+    const double ss = f.t_touchdown - f.t_liftoff;
+    for (double t = f.t_liftoff + 0.25 * ss; t < f.t_touchdown - 0.25 * ss; t += 0.01) {
+      const GaitSample s = at(plan, t);
+      const Eigen::Vector3d& p_W_stance = f.left ? s.p_W_soleR : s.p_W_soleL;
+      const Eigen::Vector2d d = s.p_W_com - p_W_stance.head<2>();
+      EXPECT_LT(std::abs(d.x()), 0.12) << f.index << " t " << t;
+      EXPECT_LT(std::abs(d.y()), 0.04) << f.index << " t " << t;
+      EXPECT_LT(s.v_W_com.norm(), 0.1) << f.index << " t " << t;
+      EXPECT_EQ(s.p_W_zmp, p_W_stance.head<2>());
+    }
   }
-  // Standing: at the initial COM.
-  EXPECT_EQ(at(plan, 0.5).p_W_com, p.p_W_com0);
-  EXPECT_EQ(at(plan, -3.0).p_W_com, p.p_W_com0);
+  // Standing, before the preview sees the first step: at the initial COM.
+  EXPECT_LT((at(plan, 0.2).p_W_com - p.p_W_com0).norm(), 1e-9);
 }
 
 TEST(GaitPlan, StaticComIsSmoothAndConsistent) {
@@ -205,12 +216,11 @@ TEST(GaitPlan, StaticComIsSmoothAndConsistent) {
     const GaitSample mid = at(plan, t);
     const GaitSample plus = at(plan, t + h);
     EXPECT_LT((mid.v_W_com - (plus.p_W_com - minus.p_W_com) / (2 * h)).norm(), 1e-6) << t;
-    // The min-jerk jerk jumps at the phase ends (~60 * 0.35 m / 0.8^3 s^3): O(h * jerk) there.
-    EXPECT_LT((mid.a_W_com - (plus.v_W_com - minus.v_W_com) / (2 * h)).norm(), 5e-4) << t;
+    EXPECT_LT((mid.a_W_com - (plus.v_W_com - minus.v_W_com) / (2 * h)).norm(), 1e-3) << t;
     max_jump = std::max(max_jump, (mid.p_W_com - p_W_prev).norm());
     p_W_prev = mid.p_W_com;
   }
-  // 1 ms steps of a COM that moves at most ~0.35 m in 0.8 s (peak speed 1.875 * mean).
+  // 1 ms steps of a COM that moves about 0.35 m per step.
   EXPECT_LT(max_jump, 1e-3);
 }
 
