@@ -42,7 +42,7 @@ const char* kHeader =
     "shoulder_flex_l,shoulder_flex_r,hip_flex_l,hip_flex_r,"
     "moment_z_l,moment_z_r,moment_z_pred_l,moment_z_pred_r,moment_z_free_l,moment_z_free_r,"
     "force_z_l,force_z_r,force_z_pred_l,force_z_pred_r,cop_l_x,cop_l_y,cop_r_x,cop_r_y,"
-    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,saturated\n";
+    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,saturated,joint_limits\n";
 
 void writeRow(std::FILE* f, const TickRecord& r) {
   const wbc::ControlResult& c = *r.control;
@@ -52,7 +52,7 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                "%.4f,%.4f,%.4f,%.4f,"
                "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,"
                "%.3f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f,%.5f,"
-               "%.6f,%.6f,%.5f,%.5f,%.5f,%d\n",
+               "%.6f,%.6f,%.5f,%.5f,%.5f,%d,%d\n",
                r.time, supportName(r.support), r.step_index, r.p_W_com.x(), r.p_W_com.y(), r.p_W_com.z(),
                r.p_W_com_ref.x(), r.p_W_com_ref.y(), r.p_W_zmp_ref.x(), r.p_W_zmp_ref.y(), r.p_W_sole[0].x(),
                r.p_W_sole[0].y(), r.p_W_sole[0].z(), r.p_W_sole[1].x(), r.p_W_sole[1].y(), r.p_W_sole[1].z(),
@@ -63,7 +63,7 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                r.wrench_meas[1].f_W.z(), r.wrench_pred[0][2], r.wrench_pred[1][2], r.wrench_meas[0].p_W_cop.x(),
                r.wrench_meas[0].p_W_cop.y(), r.wrench_meas[1].p_W_cop.x(), r.wrench_meas[1].p_W_cop.y(), c.err_com,
                c.err_swing_pos, c.err_pelvis_ori * kRadToDeg, c.err_torso_ori * kRadToDeg,
-               c.err_head_ori * kRadToDeg, c.saturated);
+               c.err_head_ori * kRadToDeg, c.saturated, r.joint_limits_active);
 }
 
 // A fresh staging directory beside `out_dir`.
@@ -111,6 +111,8 @@ std::string toJson(const RunSummary& s) {
                     {"head_ori_deg", s.rms_head_ori}};
   j["peak_torque_Nm"] = s.peak_torque;
   j["saturated_ticks"] = s.saturated_ticks;
+  j["joint_limit_ticks"] = s.joint_limit_ticks;
+  j["plan_cop_error_m"] = s.plan_cop_error;
   j["sim_time"] = s.sim_time;
   j["wall_time"] = s.wall_time;
   j["mujoco_warnings"] = s.warnings;
@@ -153,6 +155,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
       head.add(c.err_head_ori * kRadToDeg);
       for (int i = 0; i < nu; ++i) peak[i] = std::max(peak[i], std::abs(c.tau[i]));
       if (c.saturated > 0) ++s.saturated_ticks;
+      if (r.joint_limits_active > 0) ++s.joint_limit_ticks;
       if (ticks % log_every == 0) writeRow(csv, r);
       ++ticks;
       if (progress) {
@@ -175,6 +178,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     s.steps_planned = config.gait.steps;
     s.distance = session.robot().p_W_com().x() - session.comStart().x();
     s.planned_distance = session.plan().plannedDistance();
+    s.plan_cop_error = session.zmpDryRunError();
     s.rms_com = com.value();
     s.rms_swing_foot = swing.value();
     s.rms_pelvis_ori = pelvis.value();

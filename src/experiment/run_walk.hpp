@@ -28,8 +28,10 @@ struct RunSummary {
   double rms_com = 0.0, rms_swing_foot = 0.0, rms_pelvis_ori = 0.0, rms_chest_ori = 0.0, rms_head_ori = 0.0;
   // Largest |τ| per joint, N·m, by joint name.
   std::map<std::string, double> peak_torque;
-  // Ticks in which at least one torque hit its limit.
-  long saturated_ticks = 0;
+  // Ticks in which at least one torque hit its limit, or a joint pressed against its range.
+  long saturated_ticks = 0, joint_limit_ticks = 0;
+  // Largest whole-body CoP error (m) predicted by the last dry run of the plan (gait planning).
+  double plan_cop_error = 0.0;
   // Simulated time and wall-clock time, s.
   double sim_time = 0.0, wall_time = 0.0;
   // MuJoCo warnings raised during the run.

@@ -88,10 +88,11 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   mjData* d = world_->data();
 
   // Quiet standing: feet at ±width/2, knees bent to the configured leg extension, and low enough
-  // that the rear knee keeps 3% of its length in reserve at toe-off, when the planned COM (and the
-  // pelvis) is about 0.75 step lengths ahead of the rear foot.
+  // that the rear knee keeps 3% of its length in reserve at toe-off, when the pelvis is a step
+  // length (static: the COM is over the front foot) or about 0.75 of one (dynamic: it lags)
+  // ahead of the rear foot.
   const double reach = 0.97 * human_.leg_length_m;
-  const double half_step = 0.75 * config.gait.step_length;
+  const double half_step = (config.gait.type == "static" ? 1.0 : 0.75) * config.gait.step_length;
   z_pelvis_ref_ = human_.ankle_height_m + std::min(config.gait.leg_extension * human_.leg_length_m,
                                                    std::sqrt(reach * reach - half_step * half_step));
   StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
@@ -265,6 +266,7 @@ SessionStatus WalkSession::tick() {
     return status_;
   }
   r.wrench_meas = world_->measureFeet();
+  r.joint_limits_active = world_->activeJointLimits();
 
   for (const gait::Footstep& fs : plan_->footsteps()) {
     if (fs.index == steps_completed_ + 1 && d->time >= fs.t_touchdown) steps_completed_ = fs.index;

@@ -44,6 +44,8 @@ struct TickRecord {
   std::array<sim::FootWrench, 2> wrench_meas;
   // Predicted wrench (controller, eq. 3) on each foot.
   std::array<Eigen::Matrix<double, 6, 1>, 2> wrench_pred;
+  // Joints pressed against a range limit during the step (unmodelled forces).
+  int joint_limits_active = 0;
   // The controller's result (torques, errors, m_z).
   const wbc::ControlResult* control = nullptr;
 };

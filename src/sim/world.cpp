@@ -96,6 +96,13 @@ std::array<FootWrench, 2> World::measureFeet() const {
   return out;
 }
 
+int World::activeJointLimits() const {
+  const mjData* d = data_.get();
+  int count = 0;
+  for (int i = 0; i < d->nefc; ++i) count += d->efc_type[i] == mjCNSTR_LIMIT_JOINT && d->efc_force[i] != 0.0;
+  return count;
+}
+
 FallCheck World::checkFall(double z_ref_pelvis, double max_drop_m) const {
   const mjData* d = data_.get();
   for (int i = 0; i < d->ncon; ++i) {

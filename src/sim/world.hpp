@@ -60,6 +60,9 @@ class World {
   // Measured ground wrench on [left, right] foot from the current contacts.
   std::array<FootWrench, 2> measureFeet() const;
 
+  // Joints currently pressed against their range limit (forces the controller does not model).
+  int activeJointLimits() const;
+
   // Fall test: any floor contact by a geom other than a foot, or the pelvis more than
   // `max_drop_m` below `z_ref_pelvis`.
   FallCheck checkFall(double z_ref_pelvis, double max_drop_m = 0.15) const;
