@@ -1,0 +1,100 @@
+// The command line as a user meets it: bad input stops with exit status 2 and a message naming
+// the key, the value and what is allowed, and leaves nothing in --out; `armswing model` writes
+// a model MuJoCo loads.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Output (stdout + stderr) and exit status of a shell command.
+struct Result {
+  std::string output;
+  int status;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(ARMSWING_BINARY) + " " + args + " 2>&1";
+  std::FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int raw = ::pclose(pipe);
+  return {out, WIFEXITED(raw) ? WEXITSTATUS(raw) : -1};
+}
+
+fs::path tempOut(const std::string& name) {
+  return fs::temp_directory_path() / ("armswing_cli_" + name + "_" + std::to_string(::getpid()));
+}
+
+std::string preset(const std::string& name) { return std::string(ARMSWING_SOURCE_DIR) + "/configs/" + name + ".yaml"; }
+
+// Runs `walk` with one bad override; expects exit 2, the key/value/allowed text, no --out.
+void expectRejected(const std::string& set, const std::vector<std::string>& expected_text) {
+  const fs::path out = tempOut("bad");
+  const Result r = run("walk --config " + preset("static") + " --set " + set + " --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  for (const std::string& text : expected_text) EXPECT_NE(r.output.find(text), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  // No staging directory left beside it either.
+  for (const auto& entry : fs::directory_iterator(out.parent_path())) {
+    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string()), std::string::npos);
+  }
+}
+
+TEST(Cli, UnknownKeyGetsDidYouMean) { expectRejected("gait.stpes=8", {"gait.stpes", "did you mean 'gait.steps'"}); }
+
+TEST(Cli, WrongTypeNamesKeyValueAndType) { expectRejected("gait.steps=eight", {"gait.steps", "'eight'", "integer"}); }
+
+TEST(Cli, OutOfRangeNamesTheRange) {
+  expectRejected("ground.friction=-1", {"ground.friction", "'-1'", "allowed"});
+  expectRejected("gait.half_period=50", {"gait.half_period", "'50'", "10"});
+}
+
+TEST(Cli, BadChoiceListsTheChoices) { expectRejected("gait.type=running", {"gait.type", "static", "dynamic"}); }
+
+TEST(Cli, MissingConfigFileIsBadInput) {
+  const Result r = run("walk --config /nonexistent/armswing.yaml --out " + tempOut("nofile").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/armswing.yaml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownOptionIsBadInput) {
+  const Result r = run("walk --frobnicate");
+  EXPECT_EQ(r.status, 2) << r.output;
+}
+
+TEST(Cli, HelpListsEveryDocumentedKey) {
+  const Result r = run("walk --help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* key : {"body.height", "body.mass", "body.sex", "gait.type", "gait.steps", "gait.step_length",
+                          "gait.step_width", "gait.half_period", "gait.double_support_ratio", "gait.swing_height",
+                          "ground.friction", "sim.timestep"}) {
+    EXPECT_NE(r.output.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(Cli, ModelCommandWritesAModelMujocoLoads) {
+  const fs::path xml = tempOut("model").replace_extension(".xml");
+  const Result r = run("model --set body.height=1.80 --set body.sex=female --out " + xml.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(xml.c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_EQ(m->nu, 26);
+  EXPECT_EQ(m->nv, 32);
+  mj_deleteModel(m);
+  fs::remove(xml);
+  const Result bad = run("model --set body.height=3 --out " + xml.string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_FALSE(fs::exists(xml));
+}
+
+}  // namespace

@@ -1,0 +1,57 @@
+// Identity 7 of controller-math.md §5 and the measurement of §6: in quiet stance the simulator's
+// contact wrenches carry the body's weight and agree with the controller's prediction.
+#include <gtest/gtest.h>
+
+#include "experiment/config.hpp"
+#include "experiment/walk_session.hpp"
+
+namespace armswing {
+namespace {
+
+TEST(ContactWrench, QuietStanceMatchesPredictionAndCarriesTheWeight) {
+  experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml", {});
+  experiment::WalkSession session(config);
+  const double weight = session.robot().totalMass() * 9.81;
+  int checked = 0;
+  while (session.tick() == experiment::SessionStatus::Running && session.record().time < 1.0) {
+    const experiment::TickRecord& r = session.record();
+    if (r.time < 0.2) continue;  // let the contacts settle
+    double f_meas = 0.0;
+    for (int foot = 0; foot < 2; ++foot) {
+      const sim::FootWrench& m = r.wrench_meas[foot];
+      const Eigen::Matrix<double, 6, 1>& p = r.wrench_pred[foot];
+      f_meas += m.f_W.z();
+      EXPECT_NEAR(m.f_W.z(), p[2], 0.03 * weight) << r.time;
+      EXPECT_LT((m.f_W - p.head<3>()).norm(), 0.03 * weight) << r.time;
+      EXPECT_LT((m.m_W_sole - p.tail<3>()).norm(), 0.03 * weight * 0.1) << r.time;  // 3 % at 0.1 m
+      EXPECT_GE(m.contacts, 3);
+    }
+    EXPECT_NEAR(f_meas, weight, 0.005 * weight) << r.time;
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
+}
+
+TEST(ContactWrench, FreeMomentIsTheMomentAboutTheCentreOfPressure) {
+  experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/dynamic.yaml", {});
+  experiment::WalkSession session(config);
+  int checked = 0;
+  while (session.tick() == experiment::SessionStatus::Running && session.record().time < 4.0) {
+    const experiment::TickRecord& r = session.record();
+    for (int foot = 0; foot < 2; ++foot) {
+      const sim::FootWrench& w = r.wrench_meas[foot];
+      if (w.f_W.z() < 50.0) continue;
+      // Moments about the CoP have no horizontal part; transporting back gives M(o).
+      const Eigen::Vector3d o = r.p_W_sole[foot];
+      const Eigen::Vector3d m_cop = w.m_W_sole - (w.p_W_cop - o).cross(w.f_W);
+      EXPECT_NEAR(m_cop.x(), 0.0, 1e-6 * (1 + w.m_W_sole.norm()));
+      EXPECT_NEAR(m_cop.y(), 0.0, 1e-6 * (1 + w.m_W_sole.norm()));
+      EXPECT_NEAR(m_cop.z(), w.m_z_free, 1e-9 * (1 + w.m_W_sole.norm()));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+}  // namespace
+}  // namespace armswing
