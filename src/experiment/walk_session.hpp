@@ -61,6 +61,8 @@ class WalkSession {
   // Advances one control tick + physics step; fills the record. Returns the status after it.
   SessionStatus tick();
 
+  // The controller reference of the last tick.
+  const wbc::TaskReference& reference() const { return ref_; }
   // The record of the last tick.
   const TickRecord& record() const { return record_; }
   // Running, or how it ended.

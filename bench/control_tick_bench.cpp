@@ -1,0 +1,79 @@
+// The control tick (state in, torques out: robot view update + all priority levels) on the
+// default human, in double and single support, beside one mj_step of the same model, and the
+// real-time factor of a whole walk. Run: build/armswing_bench
+#include <benchmark/benchmark.h>
+
+#include "experiment/config.hpp"
+#include "experiment/walk_session.hpp"
+
+namespace {
+
+using armswing::experiment::Config;
+using armswing::experiment::SessionStatus;
+using armswing::experiment::WalkSession;
+
+Config presetConfig(const char* name, const char* foot_moment) {
+  return armswing::experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/" + name + ".yaml",
+                                          {std::string("control.foot_moment=") + foot_moment});
+}
+
+// A static walk advanced to time t (double support at 2.4 s, single support at 3.4 s).
+std::unique_ptr<WalkSession> sessionAt(double t, const char* foot_moment = "free") {
+  auto s = std::make_unique<WalkSession>(presetConfig("static", foot_moment));
+  while (s->tick() == SessionStatus::Running && s->record().time < t) {
+  }
+  return s;
+}
+
+void controlTick(benchmark::State& state, double t, const char* foot_moment) {
+  auto s = sessionAt(t, foot_moment);
+  const mjData* d = s->world().data();
+  auto& robot = const_cast<armswing::robot::RobotView&>(s->robot());
+  for (auto _ : state) {
+    robot.update(d->qpos, d->qvel);
+    benchmark::DoNotOptimize(s->controller().compute(s->reference()).tau.data());
+  }
+}
+
+void BM_ControlTick_DoubleSupport(benchmark::State& state) { controlTick(state, 2.4, "free"); }
+void BM_ControlTick_SingleSupport(benchmark::State& state) { controlTick(state, 3.4, "free"); }
+void BM_ControlTick_SingleSupportZeroMoment(benchmark::State& state) { controlTick(state, 3.4, "zero"); }
+
+void BM_MjStep(benchmark::State& state) {
+  auto s = sessionAt(3.4);
+  const mjModel* m = s->world().model();
+  mjData* d = mj_copyData(nullptr, m, s->world().data());
+  mjData* d0 = mj_copyData(nullptr, m, d);
+  long n = 0;
+  for (auto _ : state) {
+    mj_step(m, d);
+    if (++n % 100 == 0) {  // stay near the measured state
+      state.PauseTiming();
+      mj_copyData(d, m, d0);
+      state.ResumeTiming();
+    }
+  }
+  mj_deleteData(d);
+  mj_deleteData(d0);
+}
+
+void BM_DynamicWalkRealTimeFactor(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    WalkSession s(presetConfig("dynamic", "free"));
+    state.ResumeTiming();
+    while (s.tick() == SessionStatus::Running) {
+    }
+    state.counters["sim_s"] = s.record().time;
+  }
+}
+
+BENCHMARK(BM_ControlTick_DoubleSupport)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlTick_SingleSupport)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlTick_SingleSupportZeroMoment)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MjStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DynamicWalkRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+}  // namespace
+
+BENCHMARK_MAIN();
