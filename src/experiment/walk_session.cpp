@@ -121,19 +121,17 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
                     mj_name2id(m, mjOBJ_BODY, names::kPelvis),
                     mj_name2id(m, mjOBJ_BODY, names::kTorso),
                     mj_name2id(m, mjOBJ_BODY, names::kHead)};
-  Eigen::VectorXd q_nominal(m->nu), torque_limit(m->nu);
+  Eigen::VectorXd q_nominal(m->nu), torque_limit(m->nu), range_margin(m->nu);
   for (int i = 0; i < m->nu; ++i) {
     q_nominal[i] = d->qpos[7 + i];
     torque_limit[i] = human_.joints[i].torque_limit_Nm;
+    // The arms are in no task: keep them 0.25 rad (14°) off their range limits.
+    const std::string& name = human_.joints[i].name;
+    range_margin[i] = name.rfind("shoulder_", 0) == 0 || name.rfind("elbow_", 0) == 0 ? kArmRangeMargin : 0.0;
   }
   const wbc::Gains gains{config.control.task_kp, config.control.task_kd, config.control.posture_kp,
                          config.control.posture_kd};
-  controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, ids, q_nominal, torque_limit, gains);
-  wbc::FootMomentPolicy policy;
-  policy.limited = config.control.foot_moment != FootMomentMode::Free;
-  policy.limit_Nm = config.control.foot_moment == FootMomentMode::Limit ? config.control.foot_moment_limit : 0.0;
-  controller_->setFootMomentPolicy(policy);
-
+  controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, ids, q_nominal, torque_limit, range_margin, gains);
   // Orientation targets: the upright starting orientation.
   ref_.R_W_pelvis = robot_->R_W_body(ids.pelvis);
   ref_.R_W_torso = robot_->R_W_body(ids.torso);
@@ -143,7 +141,8 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
 
   // Multibody ZMP correction: dry-run the controller on its own model, and move the planned
   // cart-table ZMP by the CoP error it predicts, until the whole-body CoP follows ZMP_ref. Every
-  // corrected plan is dry-run again; one that makes the error larger is not kept.
+  // corrected plan is dry-run again; one that makes the error larger is not kept. The dry runs
+  // leave the foot moment free, so every foot-moment condition walks the same plan.
   gait::GaitParams best = gp;
   zmp_dry_run_error_ = std::numeric_limits<double>::infinity();
   for (int iter = 0; iter <= kZmpCorrectionIterations; ++iter) {
@@ -162,6 +161,11 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
     plan_ = std::make_unique<gait::GaitPlan>(gp);
   }
   robot_->update(d->qpos, d->qvel);
+
+  wbc::FootMomentPolicy policy;
+  policy.limited = config.control.foot_moment != FootMomentMode::Free;
+  policy.limit_Nm = config.control.foot_moment == FootMomentMode::Limit ? config.control.foot_moment_limit : 0.0;
+  controller_->setFootMomentPolicy(policy);
 
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};

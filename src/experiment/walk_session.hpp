@@ -93,6 +93,8 @@ class WalkSession {
   // qpos0 at rest) and returns, every plan_dt, predicted whole-body CoP − reference ZMP, W, m.
   std::vector<Eigen::Vector2d> dryRunCopError(const mjtNum* qpos0);
 
+  // Distance from their range limits the posture level keeps the arm joints at, rad.
+  static constexpr double kArmRangeMargin = 0.25;
   // Dry-run passes that refine the planned ZMP.
   static constexpr int kZmpCorrectionIterations = 3;
 

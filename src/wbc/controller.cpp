@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace armswing::wbc {
 
@@ -69,11 +70,12 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 WholeBodyController::WholeBodyController(const robot::RobotView& robot, const FrameIds& ids,
                                          const Eigen::VectorXd& q_nominal, const Eigen::VectorXd& torque_limit,
-                                         const Gains& gains)
+                                         const Eigen::VectorXd& range_margin, const Gains& gains)
     : robot_(robot),
       ids_(ids),
       q_nominal_(q_nominal),
       torque_limit_(torque_limit),
+      range_margin_(range_margin),
       gains_(gains),
       n_(robot.nv()),
       k_(robot.nu()) {
@@ -82,6 +84,16 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
   }
   result_.tau = Eigen::VectorXd::Zero(k_);
   for (auto& w : result_.wrench_pred) w.setZero();
+  posture_kp_ = Eigen::VectorXd::Constant(k_, gains.posture_kp);
+  posture_kd_ = Eigen::VectorXd::Constant(k_, gains.posture_kd);
+  // Joint ranges of the actuated hinges (actuator i drives joint i + 1); unlimited: ±∞.
+  const mjModel* m = robot.model();
+  q_lo_ = Eigen::VectorXd::Constant(k_, -std::numeric_limits<double>::infinity());
+  q_hi_ = Eigen::VectorXd::Constant(k_, std::numeric_limits<double>::infinity());
+  for (int i = 0; i < k_; ++i) {
+    const int joint = m->actuator_trnid[2 * i];
+    if (m->jnt_limited[joint]) q_lo_[i] = m->jnt_range[2 * joint], q_hi_[i] = m->jnt_range[2 * joint + 1];
+  }
 }
 
 WholeBodyController::~WholeBodyController() = default;
@@ -239,7 +251,17 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   {
     const mjtNum* qpos = robot_.data()->qpos;
     const Eigen::Map<const Eigen::VectorXd> q_act(qpos + 7, k_);
-    w.qdd_post = gains_.posture_kp * (q_nominal_ - q_act) - gains_.posture_kd * robot_.qvel().tail(k_);
+    const auto qd_act = robot_.qvel().tail(k_);
+    w.qdd_post = posture_kp_.cwiseProduct(q_nominal_ - q_act) - posture_kd_.cwiseProduct(qd_act);
+    // Range keeping: inside range_margin of a joint's range limit, a stiff spring and damper push
+    // it back, so null-space motion (the arms) does not rest on a limit the controller does not model.
+    for (int i = 0; i < k_; ++i) {
+      if (range_margin_[i] <= 0.0) continue;
+      const double into_lo = (q_lo_[i] + range_margin_[i]) - q_act[i];
+      const double into_hi = q_act[i] - (q_hi_[i] - range_margin_[i]);
+      if (into_lo > 0) w.qdd_post[i] += kLimitStiffness * into_lo - (qd_act[i] < 0 ? kLimitDamping * qd_act[i] : 0.0);
+      if (into_hi > 0) w.qdd_post[i] -= kLimitStiffness * into_hi + (qd_act[i] > 0 ? kLimitDamping * qd_act[i] : 0.0);
+    }
     w.qdd_post -= cs.qddDrift().tail(k_);
     w.tau_post.noalias() = cs.PhiPinv() * w.qdd_post;
   }
@@ -250,7 +272,9 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
     const int row = 5;  // world-z moment of the single stance foot
     const auto g = cs.JbarcT().row(row).tail(k_);
     w.G.noalias() = w.NstarT.transpose() * g.transpose();  // G = g N*ᵀ, stored as a column
-    w.tau_null.noalias() = cs.Phi() * w.G;                  // Φ Gᵀ
+    // Ḡ = Φ⁻¹Gᵀ/(GΦ⁻¹Gᵀ): the dynamically consistent inverse of a torque→force map (the same
+    // relation as J*ᵀ to J̄*ᵀ = Λ*J*Φ), i.e. the torque of least acceleration energy giving m̃.
+    w.tau_null.noalias() = cs.PhiPinv() * w.G;              // Φ⁻¹ Gᵀ
     const double GPhiG = w.G.dot(w.tau_null);
     const double m_z_task = cs.lambdaDrift()[row] - g.dot(w.tau_task);
     const double m_z_free = m_z_task - w.G.dot(w.tau_post);

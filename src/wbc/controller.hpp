@@ -87,9 +87,11 @@ struct ModeWorkspace;
 // The controller. Holds a reference to the robot view, which the caller updates each tick.
 class WholeBodyController {
  public:
-  // `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric bounds.
+  // `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric bounds;
+  // `range_margin` (k, rad): within this distance of a range limit the posture level pushes the
+  // joint back (0 = off; meant for joints no task holds, i.e. the arms).
   WholeBodyController(const robot::RobotView& robot, const FrameIds& ids, const Eigen::VectorXd& q_nominal,
-                      const Eigen::VectorXd& torque_limit, const Gains& gains);
+                      const Eigen::VectorXd& torque_limit, const Eigen::VectorXd& range_margin, const Gains& gains);
   ~WholeBodyController();
 
   // Sets how the stance foot's vertical moment is treated from the next tick on.
@@ -123,6 +125,12 @@ class WholeBodyController {
   const robot::RobotView& robot_;
   FrameIds ids_;
   Eigen::VectorXd q_nominal_, torque_limit_;
+  // Per-joint posture gains (k): stiffness 1/s², damping 1/s.
+  Eigen::VectorXd posture_kp_, posture_kd_;
+  // Actuated joint ranges (rad) from the model, and the range-keeping margins (rad).
+  Eigen::VectorXd q_lo_, q_hi_, range_margin_;
+  // Range keeping in the posture level: stiffness (1/s²) and damping (1/s) inside the margin.
+  static constexpr double kLimitStiffness = 400.0, kLimitDamping = 40.0;
   Gains gains_;
   FootMomentPolicy moment_policy_;
   int n_, k_;

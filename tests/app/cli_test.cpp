@@ -44,8 +44,10 @@ void expectRejected(const std::string& set, const std::vector<std::string>& expe
   for (const std::string& text : expected_text) EXPECT_NE(r.output.find(text), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
   // No staging directory left beside it either.
+  std::string staging_prefix = out.filename().string();
+  staging_prefix.insert(0, 1, '.');
   for (const auto& entry : fs::directory_iterator(out.parent_path())) {
-    EXPECT_EQ(entry.path().filename().string().find("." + out.filename().string()), std::string::npos);
+    EXPECT_NE(entry.path().filename().string().rfind(staging_prefix, 0), 0u);
   }
 }
 
@@ -91,6 +93,16 @@ TEST(Cli, ModelCommandWritesAModelMujocoLoads) {
   EXPECT_EQ(m->nu, 26);
   EXPECT_EQ(m->nv, 32);
   mj_deleteModel(m);
+  // MuJoCo's own tool (libmujoco-samples) loads and steps it.
+  const std::string testspeed = "/usr/bin/mujoco-testspeed";
+  if (fs::exists(testspeed)) {
+    std::FILE* pipe = ::popen((testspeed + " " + xml.string() + " 200 1 2>&1").c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    EXPECT_EQ(::pclose(pipe), 0) << out;
+    EXPECT_NE(out.find("Degrees of freedom   : 32"), std::string::npos) << out;
+  }
   fs::remove(xml);
   const Result bad = run("model --set body.height=3 --out " + xml.string());
   EXPECT_EQ(bad.status, 2) << bad.output;

@@ -32,7 +32,7 @@ struct ControllerRig {
     Eigen::VectorXd q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, m->nu);
     q_nom.array() += 0.1;  // posture pulls somewhere, so its torque is not zero
     ctrl = std::make_unique<wbc::WholeBodyController>(view, ids, q_nom, Eigen::VectorXd::Constant(m->nu, 1e9),
-                                                      wbc::Gains{});
+                                                      Eigen::VectorXd::Constant(m->nu, 0.2), wbc::Gains{});
     // References a little away from the current state, with feed-forward terms.
     ref.p_W_com = view.p_W_com().head<2>() + Eigen::Vector2d(0.01, -0.02);
     ref.v_W_com = {0.1, 0.05};

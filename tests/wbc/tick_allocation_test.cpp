@@ -1,0 +1,52 @@
+// The control tick (robot view update + controller, every support mode and foot-moment policy)
+// allocates nothing: a counting global operator new watches it.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "experiment/config.hpp"
+#include "experiment/walk_session.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace armswing {
+namespace {
+
+TEST(TickAllocation, ControlTickAllocatesNothing) {
+  using experiment::SessionStatus;
+  for (const char* mode : {"free", "zero", "limit"}) {
+    experiment::WalkSession session(experiment::loadConfig(
+        std::string(ARMSWING_SOURCE_DIR) + "/configs/dynamic.yaml", {std::string("control.foot_moment=") + mode}));
+    auto& robot = const_cast<robot::RobotView&>(session.robot());
+    const mjData* d = session.world().data();
+    int ticks_by_support[3] = {0, 0, 0};
+    while (session.tick() == SessionStatus::Running && session.record().time < 3.5) {
+      if (session.record().time < 1.9) continue;
+      // Re-run the tick on the same state and count allocations.
+      const long before = g_allocations.load();
+      robot.update(d->qpos, d->qvel);
+      const wbc::ControlResult& res = session.controller().compute(session.reference());
+      const long after = g_allocations.load();
+      ASSERT_EQ(res.status, wbc::ControlStatus::Ok);
+      EXPECT_EQ(after - before, 0) << mode << " t " << session.record().time;
+      ++ticks_by_support[static_cast<int>(session.reference().support)];
+    }
+    // Double support and both single supports were covered.
+    for (int s = 0; s < 3; ++s) EXPECT_GT(ticks_by_support[s], 10) << mode << " support " << s;
+  }
+}
+
+}  // namespace
+}  // namespace armswing
