@@ -115,6 +115,15 @@ std::string toJson(const RunSummary& s) {
   j["plan_cop_error_m"] = s.plan_cop_error;
   j["sim_time"] = s.sim_time;
   j["wall_time"] = s.wall_time;
+  const ArmSwingMetrics& a = s.arm_swing;
+  j["steady_state"] = {{"samples", a.samples},
+                       {"shoulder_flex_range_deg", {{"left", a.shoulder_range_l}, {"right", a.shoulder_range_r}}},
+                       {"corr_shoulder_left_right", a.corr_shoulders},
+                       {"corr_shoulder_opposite_hip", {{"left_vs_hip_right", a.corr_shoulder_l_hip_r},
+                                                       {"right_vs_hip_left", a.corr_shoulder_r_hip_l}}},
+                       {"stance_moment_z_Nm", {{"rms", a.moment_z_rms}, {"peak", a.moment_z_peak},
+                                               {"rms_predicted", a.moment_z_pred_rms}}}};
+  j["stance_yaw_slip_deg"] = {{"max", a.yaw_slip_max}, {"total", a.yaw_slip_total}};
   j["mujoco_warnings"] = s.warnings;
   return j.dump(2) + "\n";
 }
@@ -138,6 +147,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     const int nu = session.world().model()->nu;
     std::vector<double> peak(nu, 0.0);
     Rms com, swing, pelvis, chest, head;
+    ArmSwingAccumulator arm_swing(config.gait.steps, std::max(1L, std::lround(0.01 / config.sim.timestep)));
     const double dt = config.sim.timestep;
     const long log_every = std::max(1L, std::lround(0.01 / dt));
     long ticks = 0;
@@ -156,6 +166,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
       for (int i = 0; i < nu; ++i) peak[i] = std::max(peak[i], std::abs(c.tau[i]));
       if (c.saturated > 0) ++s.saturated_ticks;
       if (r.joint_limits_active > 0) ++s.joint_limit_ticks;
+      arm_swing.add(r);
       if (ticks % log_every == 0) writeRow(csv, r);
       ++ticks;
       if (progress) {
@@ -179,6 +190,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     s.distance = session.robot().p_W_com().x() - session.comStart().x();
     s.planned_distance = session.plan().plannedDistance();
     s.plan_cop_error = session.zmpDryRunError();
+    s.arm_swing = arm_swing.result();
     s.rms_com = com.value();
     s.rms_swing_foot = swing.value();
     s.rms_pelvis_ori = pelvis.value();

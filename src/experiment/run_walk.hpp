@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment/arm_swing_metrics.hpp"
 #include "experiment/config.hpp"
 
 namespace armswing::experiment {
@@ -34,6 +35,8 @@ struct RunSummary {
   double plan_cop_error = 0.0;
   // Simulated time and wall-clock time, s.
   double sim_time = 0.0, wall_time = 0.0;
+  // Arm swing, stance moment and yaw slip (steady state; see arm_swing_metrics.hpp).
+  ArmSwingMetrics arm_swing;
   // MuJoCo warnings raised during the run.
   std::vector<std::string> warnings;
 };
