@@ -42,6 +42,7 @@ armswing_room(experiment armswing_model armswing_gait armswing_wbc armswing_sim 
 
 add_executable(armswing src/app/main.cpp)
 target_link_libraries(armswing PRIVATE armswing_experiment CLI11::CLI11)
+target_compile_definitions(armswing PRIVATE ARMSWING_CONFIG_DIR="${CMAKE_SOURCE_DIR}/configs")
 
 include(CTest)
 if(BUILD_TESTING)

@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 #include "experiment/config.hpp"
 #include "experiment/run_walk.hpp"
+#include "experiment/studies.hpp"
 #include "model/human_model.hpp"
 #include "sim/mujoco_support.hpp"
 
@@ -51,6 +53,73 @@ int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) 
   return 0;
 }
 
+// Number of walks to run at once: the machine's cores unless --jobs says otherwise.
+int parallelJobs(int requested) {
+  const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
+  return requested > 0 ? requested : static_cast<int>(cores > 0 ? cores : 1);
+}
+
+// `armswing reproduce`: the paper's four runs and the claims.
+int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int jobs) {
+  const nlohmann::json c = experiment::reproduce(config_dir, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
+  std::printf("%s/comparison.json (steady state: steps 3 to N-2)\n", out_dir.c_str());
+  std::printf("  %-7s %-5s %-9s %12s %12s %9s %9s %9s %11s\n", "gait", "cond", "status", "range L/R°", "", "corr LR",
+              "L~hipR", "R~hipL", "RMS |m_z|");
+  for (const char* gait : {"static", "dynamic"}) {
+    for (const char* cond : {"free", "zero"}) {
+      const nlohmann::json& r = c[gait][cond];
+      if (r["status"] == "error") {
+        std::printf("  %-7s %-5s error (see %s/logs/%s_%s.log)\n", gait, cond, out_dir.c_str(), gait, cond);
+        continue;
+      }
+      std::printf("  %-7s %-5s %-9s %12.1f %12.1f %9.2f %9.2f %9.2f %9.3f N·m\n", gait, cond,
+                  r["status"].get<std::string>().c_str(), r["shoulder_range_left_deg"].get<double>(),
+                  r["shoulder_range_right_deg"].get<double>(), r["corr_shoulder_left_right"].get<double>(),
+                  r["corr_shoulder_left_hip_right"].get<double>(), r["corr_shoulder_right_hip_left"].get<double>(),
+                  r["stance_moment_z_rms_Nm"].get<double>());
+    }
+  }
+  std::printf("claims:\n%s", experiment::claimsTable(c).c_str());
+  return 0;
+}
+
+// Splits "key=v1,v2,..." into the key and its values.
+std::pair<std::string, std::vector<std::string>> parseVary(const std::string& vary) {
+  const size_t eq = vary.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw experiment::ConfigError("--vary: value '" + vary + "' has no '='; allowed: key=v1,v2,... e.g. ground.friction=0.2,0.5,1");
+  }
+  std::vector<std::string> values;
+  std::string rest = vary.substr(eq + 1), item;
+  std::stringstream ss(rest);
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) throw experiment::ConfigError("--vary " + vary.substr(0, eq) + ": empty value in '" + rest + "'");
+    values.push_back(item);
+  }
+  return {vary.substr(0, eq), values};
+}
+
+// `armswing sweep`: one key over a list of values.
+int cmdSweep(const std::string& config_path, const std::vector<std::string>& sets, const std::string& vary,
+             const std::string& out_dir, int jobs) {
+  const auto [key, values] = parseVary(vary);
+  const nlohmann::json table =
+      experiment::sweep(config_path, sets, key, values, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
+  std::printf("%s/sweep.csv, sweep.json\n", out_dir.c_str());
+  std::printf("  %-28s %-9s %10s %10s %12s %12s\n", key.c_str(), "status", "range L°", "range R°", "RMS |m_z|", "yaw slip°");
+  for (const auto& r : table) {
+    if (r["status"] == "error") {
+      std::printf("  %-28s error\n", r[key].get<std::string>().c_str());
+      continue;
+    }
+    std::printf("  %-28s %-9s %10.1f %10.1f %12.3f %12.3f\n", r[key].get<std::string>().c_str(),
+                r["status"].get<std::string>().c_str(), r["shoulder_range_left_deg"].get<double>(),
+                r["shoulder_range_right_deg"].get<double>(), r["stance_moment_z_rms_Nm"].get<double>(),
+                r["yaw_slip_max_deg"].get<double>());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,6 +143,23 @@ int main(int argc, char** argv) {
   mdl->add_option("--set", sets, "Override a body key: body.height=1.8, body.mass=80, body.sex=female");
   mdl->add_option("--out", model_out, "MJCF file to write")->capture_default_str();
 
+  std::string reproduce_out = "runs/reproduce", config_dir = ARMSWING_CONFIG_DIR;
+  int jobs = 0;
+  CLI::App* rep = app.add_subcommand("reproduce", "The paper's four walks (static, dynamic × foot moment free, zero) "
+                                                  "and its claims: comparison.json");
+  rep->add_option("--out", reproduce_out, "Output directory")->capture_default_str();
+  rep->add_option("--configs", config_dir, "Folder holding static.yaml and dynamic.yaml")->capture_default_str();
+  rep->add_option("--jobs", jobs, "Walks at once (default: the machine's cores)");
+
+  std::string sweep_out = "runs/sweep", vary;
+  CLI::App* swp = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value");
+  swp->add_option("--config", config_path, "YAML config file")->check(CLI::ExistingFile);
+  swp->add_option("--vary", vary, "key=v1,v2,... e.g. control.foot_moment_limit=0,2,5,10")->required();
+  swp->add_option("--set", sets, "Override a config key for every point: key=value (repeatable)");
+  swp->add_option("--out", sweep_out, "Output directory")->capture_default_str();
+  swp->add_option("--jobs", jobs, "Walks at once (default: the machine's cores)");
+  swp->footer(keys_help);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -88,6 +174,8 @@ int main(int argc, char** argv) {
   try {
     if (*walk) return cmdWalk(config_path, sets, out_dir);
     if (*mdl) return cmdModel(sets, model_out);
+    if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs);
+    if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
   } catch (const experiment::ConfigError& e) {
     std::fprintf(stderr, "armswing: config error: %s\n", e.what());
     return kExitBadInput;

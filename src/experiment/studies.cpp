@@ -1,0 +1,193 @@
+#include "experiment/studies.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "experiment/batch.hpp"
+#include "experiment/config.hpp"
+
+namespace armswing::experiment {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+// The metrics of one run directory, flat, in a fixed order (the sweep table's columns).
+ordered_json runMetrics(const std::string& run_dir, int exit_status) {
+  ordered_json row;
+  if (!fs::exists(fs::path(run_dir) / "summary.json")) {
+    row["status"] = "error";
+    row["exit_status"] = exit_status;
+    return row;
+  }
+  const nlohmann::json s = readSummary(run_dir);
+  const nlohmann::json& ss = s["steady_state"];
+  row["status"] = s["status"];
+  row["fell"] = s["fell"];
+  row["fall_time"] = s["fall_time"];
+  row["steps_completed"] = s["steps_completed"];
+  row["distance_m"] = s["distance"];
+  row["shoulder_range_left_deg"] = ss["shoulder_flex_range_deg"]["left"];
+  row["shoulder_range_right_deg"] = ss["shoulder_flex_range_deg"]["right"];
+  row["corr_shoulder_left_right"] = ss["corr_shoulder_left_right"];
+  row["corr_shoulder_left_hip_right"] = ss["corr_shoulder_opposite_hip"]["left_vs_hip_right"];
+  row["corr_shoulder_right_hip_left"] = ss["corr_shoulder_opposite_hip"]["right_vs_hip_left"];
+  row["stance_moment_z_rms_Nm"] = ss["stance_moment_z_Nm"]["rms"];
+  row["stance_moment_z_peak_Nm"] = ss["stance_moment_z_Nm"]["peak"];
+  row["yaw_slip_max_deg"] = s["stance_yaw_slip_deg"]["max"];
+  row["yaw_slip_total_deg"] = s["stance_yaw_slip_deg"]["total"];
+  for (const auto& [k, v] : s["rms_error"].items()) row["rms_" + k] = v;
+  row["joint_limit_ticks"] = s["joint_limit_ticks"];
+  row["saturated_ticks"] = s["saturated_ticks"];
+  return row;
+}
+
+// Numeric value of a JSON entry (NaN for null or missing).
+double num(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+}
+
+// One claim: name, measured figure(s), the bound, pass.
+ordered_json claim(const std::string& what, double value, const std::string& bound, bool pass) {
+  return {{"claim", what}, {"value", value}, {"bound", bound}, {"pass", pass}};
+}
+
+// The checks for one gait, comparing its free and zero runs.
+ordered_json claimsFor(const ordered_json& free, const ordered_json& zero) {
+  ordered_json out = ordered_json::array();
+  const double ratio = num(zero, "stance_moment_z_rms_Nm") / num(free, "stance_moment_z_rms_Nm");
+  out.push_back(claim("zero: RMS stance |m_z| / free's", ratio, "<= 0.10", ratio <= 0.10));
+  const double c = num(zero, "corr_shoulder_left_right");
+  out.push_back(claim("zero: corr(left, right shoulder flexion)", c, "<= -0.8", c <= -0.8));
+  for (const char* k : {"corr_shoulder_left_hip_right", "corr_shoulder_right_hip_left"}) {
+    const double v = num(zero, k);
+    out.push_back(claim(std::string("zero: ") + k, v, ">= +0.6", v >= 0.6));
+  }
+  for (const char* k : {"shoulder_range_left_deg", "shoulder_range_right_deg"}) {
+    const double r = num(free, k) / num(zero, k);
+    out.push_back(claim(std::string("free/zero ") + k, r, "<= 1/3", r <= 1.0 / 3.0));
+  }
+  for (const auto& [k, v] : free.items()) {
+    if (k.rfind("rms_", 0) != 0) continue;
+    const bool metres = k.find("_m") == k.size() - 2;
+    const double f = v.get<double>(), z = num(zero, k.c_str()), diff = std::abs(z - f);
+    const double allowed = std::max(0.1 * std::abs(f), metres ? 0.002 : 0.2);
+    out.push_back(claim("same tracking: |zero − free| " + k, diff,
+                        "<= max(10 %, " + std::string(metres ? "2 mm" : "0.2 deg") + ")", diff <= allowed));
+  }
+  return out;
+}
+
+// Writes a list of rows as CSV (columns from the first row that has the most keys).
+std::string toCsv(const ordered_json& rows) {
+  const ordered_json* widest = nullptr;
+  for (const auto& r : rows) {
+    if (!widest || r.size() > widest->size()) widest = &r;
+  }
+  std::ostringstream out;
+  if (!widest) return "";
+  bool first = true;
+  for (const auto& [k, v] : widest->items()) out << (first ? "" : ",") << k, first = false;
+  out << "\n";
+  for (const auto& r : rows) {
+    first = true;
+    for (const auto& [k, v] : widest->items()) {
+      out << (first ? "" : ",");
+      first = false;
+      if (!r.contains(k) || r[k].is_null()) continue;
+      out << (r[k].is_string() ? r[k].get<std::string>() : r[k].dump());
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+// A directory name for `key=value` (path separators replaced).
+std::string pointName(const std::string& key, const std::string& value) {
+  std::string name = key + "=" + value;
+  for (char& ch : name) {
+    if (ch == '/' || ch == ' ') ch = '_';
+  }
+  return name;
+}
+
+}  // namespace
+
+nlohmann::json reproduce(const std::string& config_dir, const std::string& out_dir, int parallel, bool progress) {
+  const std::vector<std::string> gaits = {"static", "dynamic"}, conditions = {"free", "zero"};
+  std::vector<BatchJob> jobs;
+  for (const std::string& gait : gaits) {
+    const std::string path = (fs::path(config_dir) / (gait + ".yaml")).string();
+    for (const std::string& cond : conditions) {
+      const std::string set = "control.foot_moment=" + cond;
+      loadConfig(path, {set});  // bad presets stop here, before any walk
+      jobs.push_back({gait + "_" + cond, {"--config", path, "--set", set}, (fs::path(out_dir) / (gait + "_" + cond)).string()});
+    }
+  }
+  fs::create_directories(out_dir);
+  const std::vector<int> status = runBatch(jobs, parallel, (fs::path(out_dir) / "logs").string(), progress);
+  ordered_json comparison;
+  comparison["steady_state"] = "steps 3 to N-2 (the first two and the last two steps excluded)";
+  size_t i = 0;
+  for (const std::string& gait : gaits) {
+    ordered_json g;
+    for (const std::string& cond : conditions) {
+      g[cond] = runMetrics(jobs[i].out_dir, status[i]);
+      g[cond]["peak_torque_Nm"] = fs::exists(fs::path(jobs[i].out_dir) / "summary.json")
+                                      ? readSummary(jobs[i].out_dir)["peak_torque_Nm"]
+                                      : nlohmann::json(nullptr);
+      ++i;
+    }
+    g["claims"] = claimsFor(g["free"], g["zero"]);
+    comparison[gait] = g;
+  }
+  writeFileAtomically((fs::path(out_dir) / "comparison.json").string(), comparison.dump(2) + "\n");
+  return comparison;
+}
+
+nlohmann::json sweep(const std::string& config_path, const std::vector<std::string>& sets, const std::string& vary_key,
+                     const std::vector<std::string>& values, const std::string& out_dir, int parallel, bool progress) {
+  if (values.empty()) throw ConfigError("--vary " + vary_key + ": no values given; allowed: key=v1,v2,...");
+  std::vector<BatchJob> jobs;
+  for (const std::string& value : values) {
+    std::vector<std::string> point_sets = sets;
+    point_sets.push_back(vary_key + "=" + value);
+    loadConfig(config_path, point_sets);  // every point is valid before any walk runs
+    BatchJob job{pointName(vary_key, value), {}, (fs::path(out_dir) / pointName(vary_key, value)).string()};
+    if (!config_path.empty()) job.args = {"--config", config_path};
+    for (const std::string& s : point_sets) job.args.insert(job.args.end(), {"--set", s});
+    jobs.push_back(job);
+  }
+  fs::create_directories(out_dir);
+  const std::vector<int> status = runBatch(jobs, parallel, (fs::path(out_dir) / "logs").string(), progress);
+  ordered_json table = ordered_json::array();
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    ordered_json row;
+    row[vary_key] = values[i];
+    row.update(runMetrics(jobs[i].out_dir, status[i]));
+    table.push_back(row);
+  }
+  writeFileAtomically((fs::path(out_dir) / "sweep.json").string(),
+                      ordered_json{{"vary", vary_key}, {"set", sets}, {"config", config_path}, {"points", table}}.dump(2) + "\n");
+  writeFileAtomically((fs::path(out_dir) / "sweep.csv").string(), toCsv(table));
+  return table;
+}
+
+std::string claimsTable(const nlohmann::json& comparison) {
+  std::ostringstream out;
+  for (const char* gait : {"static", "dynamic"}) {
+    if (!comparison.contains(gait)) continue;
+    for (const auto& c : comparison[gait]["claims"]) {
+      char line[200];
+      std::snprintf(line, sizeof(line), "  %-7s %-4s %-58s %9.4g  (%s)\n", gait, c["pass"].get<bool>() ? "PASS" : "FAIL",
+                    c["claim"].get<std::string>().c_str(), c["value"].is_number() ? c["value"].get<double>() : NAN,
+                    c["bound"].get<std::string>().c_str());
+      out << line;
+    }
+  }
+  return out.str();
+}
+
+}  // namespace armswing::experiment
