@@ -82,8 +82,10 @@ gait::GaitParams gaitParams(const Config& c, const Eigen::Vector3d& p_L, const E
 
 WalkSession::WalkSession(const Config& config) : config_(config), human_(model::buildHumanModel(config.body)) {
   namespace names = armswing::model::names;
-  world_ = std::make_unique<sim::World>(sim::loadModelFromString(human_.mjcf),
-                                        sim::WorldOptions{config.ground.friction, config.sim.timestep});
+  world_ = std::make_unique<sim::World>(
+      sim::loadModelFromString(human_.mjcf),
+      sim::WorldOptions{config.ground.friction, config.sim.timestep, config.ground.patch_friction,
+                        config.ground.patch_start, config.ground.patch_length});
   const mjModel* m = world_->model();
   mjData* d = world_->data();
 

@@ -37,6 +37,8 @@ struct JointSpec {
 // Names of the frames the controller uses. All are MJCF body or site names.
 namespace names {
 inline constexpr const char* kFloorGeom = "floor";
+// A box whose top is the floor over a stretch of x, with its own friction (parked at z = −100).
+inline constexpr const char* kFloorPatchGeom = "floor_patch";
 inline constexpr const char* kRootJoint = "root";
 inline constexpr const char* kPelvis = "pelvis";
 inline constexpr const char* kTorso = "torso";

@@ -17,6 +17,9 @@ struct WorldOptions {
   double friction = 1.0;
   // Physics period, s.
   double timestep = 0.001;
+  // A floor patch of another friction along x: friction (negative = no patch), near edge x (m),
+  // length (m). A foot whose sole centre is over the patch touches only the patch.
+  double patch_friction = -1.0, patch_start = 1.0, patch_length = 0.5;
 };
 
 // The ground's wrench on one foot, summed over its contacts.
@@ -76,7 +79,7 @@ class World {
   ModelPtr model_;
   DataPtr data_;
   std::array<int, 2> sole_site_{}, foot_geom_{};
-  int floor_geom_ = -1, pelvis_body_ = -1;
+  int floor_geom_ = -1, patch_geom_ = -1, pelvis_body_ = -1;
 };
 
 }  // namespace armswing::sim
