@@ -288,14 +288,19 @@ TEST(HumanModel, ScalesWithSubject) {
 TEST(HumanModel, OnlyBodyFloorContacts) {
   auto l = load();
   const int floor = id(l.m.get(), mjOBJ_GEOM, am::names::kFloorGeom);
+  const int patch = id(l.m.get(), mjOBJ_GEOM, am::names::kFloorPatchGeom);
+  const auto ground = [&](int g) { return g == floor || g == patch; };
   for (int g = 0; g < l.m->ngeom; ++g) {
-    if (g == floor) continue;
+    if (ground(g)) continue;
     EXPECT_TRUE(l.m->geom_contype[g] & l.m->geom_conaffinity[floor]) << mj_id2name(l.m.get(), mjOBJ_GEOM, g);
+    EXPECT_TRUE(l.m->geom_contype[g] & l.m->geom_conaffinity[patch]) << mj_id2name(l.m.get(), mjOBJ_GEOM, g);
     for (int h = 0; h < l.m->ngeom; ++h)
-      if (h != floor) {
+      if (!ground(h)) {
         EXPECT_FALSE(l.m->geom_contype[g] & l.m->geom_conaffinity[h]) << g << "," << h;
       }
   }
+  // The patch is parked well below the floor until a world places it.
+  EXPECT_LT(l.m->geom_pos[3 * patch + 2], -1.0);
   // Lower the body 1 mm into the floor with a crouch: only foot boxes touch (8 box corners).
   l.d->qpos[2] -= 0.001;
   mj_forward(l.m.get(), l.d.get());

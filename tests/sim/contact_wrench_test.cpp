@@ -55,3 +55,32 @@ TEST(ContactWrench, FreeMomentIsTheMomentAboutTheCentreOfPressure) {
 
 }  // namespace
 }  // namespace armswing
+
+namespace armswing {
+namespace {
+
+// Standing feet over a floor patch touch the patch only, with the patch's friction; off it,
+// the floor with the floor's.
+TEST(FloorPatch, FeetOverThePatchTouchOnlyThePatch) {
+  for (const bool over : {true, false}) {
+    experiment::Config config = experiment::loadConfig(
+        std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml",
+        {"ground.friction=0.9", "ground.patch_friction=0.3", over ? "ground.patch_start=-0.5" : "ground.patch_start=2",
+         "ground.patch_length=1"});
+    experiment::WalkSession session(config);
+    for (int i = 0; i < 200; ++i) session.tick();
+    const mjModel* m = session.world().model();
+    const mjData* d = session.world().data();
+    const int patch = mj_name2id(m, mjOBJ_GEOM, model::names::kFloorPatchGeom);
+    ASSERT_GE(d->ncon, 6);
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      const bool with_patch = c.geom1 == patch || c.geom2 == patch;
+      EXPECT_EQ(with_patch, over) << i;
+      EXPECT_DOUBLE_EQ(c.friction[0], over ? 0.3 : 0.9);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace armswing

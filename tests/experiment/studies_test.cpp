@@ -1,0 +1,99 @@
+// The paper's experiments end to end: `armswing reproduce` and its claims, the moment-limit
+// sweep's trade-off, and that a point of a parallel sweep is byte-identical to that walk alone.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Exit status of `armswing <args>` (output discarded).
+int armswing(const std::string& args) {
+  const int raw = std::system((std::string(ARMSWING_BINARY) + " " + args + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+fs::path tempDir(const std::string& name) {
+  return fs::temp_directory_path() / ("armswing_study_" + name + "_" + std::to_string(::getpid()));
+}
+
+std::string preset(const char* name) { return std::string(ARMSWING_SOURCE_DIR) + "/configs/" + name + ".yaml"; }
+
+TEST(Studies, ReproduceShowsTheTradeOffAndTheSameTracking) {
+  const fs::path out = tempDir("reproduce");
+  ASSERT_EQ(armswing("reproduce --out " + out.string()), 0);
+  std::ifstream f(out / "comparison.json");
+  const nlohmann::json c = nlohmann::json::parse(f);
+  for (const char* run : {"static_free", "static_zero", "dynamic_free", "dynamic_zero"}) {
+    EXPECT_TRUE(fs::exists(out / run / "timeseries.csv")) << run;
+  }
+  // Dynamic walking: every claim of the paper holds.
+  for (const auto& claim : c["dynamic"]["claims"]) EXPECT_TRUE(claim["pass"].get<bool>()) << claim.dump();
+  // Static walking: the moment is removed and the arms swing out of phase, far more than free.
+  for (const auto& claim : c["static"]["claims"]) {
+    const std::string what = claim["claim"];
+    if (what.find("m_z") != std::string::npos || what.find("corr(left, right") != std::string::npos ||
+        what.find("free/zero") != std::string::npos) {
+      EXPECT_TRUE(claim["pass"].get<bool>()) << claim.dump();
+    }
+  }
+  for (const char* gait : {"static", "dynamic"}) {
+    EXPECT_EQ(c[gait]["free"]["status"], "finished") << gait;
+    EXPECT_EQ(c[gait]["zero"]["status"], "finished") << gait;
+  }
+  fs::remove_all(out);
+}
+
+TEST(Studies, ArmSwingFallsAsTheAllowedMomentGrows) {
+  const fs::path out = tempDir("limit");
+  ASSERT_EQ(armswing("sweep --config " + preset("dynamic") +
+                     " --set control.foot_moment=limit --vary control.foot_moment_limit=0,2,5,10,20,40 --out " +
+                     out.string()),
+            0);
+  std::ifstream f(out / "sweep.json");
+  const nlohmann::json points = nlohmann::json::parse(f)["points"];
+  ASSERT_EQ(points.size(), 6u);
+  double last_swing = 1e9, last_moment = -1.0;
+  for (const auto& p : points) {
+    ASSERT_EQ(p["status"], "finished") << p.dump();
+    const double swing = p["shoulder_range_left_deg"].get<double>() + p["shoulder_range_right_deg"].get<double>();
+    const double moment = p["stance_moment_z_rms_Nm"].get<double>();
+    EXPECT_LT(swing, last_swing) << p.dump();
+    EXPECT_GT(moment, last_moment) << p.dump();
+    last_swing = swing, last_moment = moment;
+  }
+  fs::remove_all(out);
+}
+
+TEST(Studies, SweepPointIsByteIdenticalToTheWalkAlone) {
+  const fs::path out = tempDir("sweep"), alone = tempDir("alone");
+  const std::string common = "--config " + preset("dynamic") + " --set gait.steps=4 --set control.foot_moment=zero";
+  ASSERT_EQ(armswing("sweep " + common + " --vary ground.friction=0.5,0.8 --out " + out.string()), 0);
+  ASSERT_EQ(armswing("walk " + common + " --set ground.friction=0.8 --out " + alone.string()), 0);
+  const std::string a = slurp(out / "ground.friction=0.8" / "timeseries.csv"), b = slurp(alone / "timeseries.csv");
+  EXPECT_GT(a.size(), 10000u);
+  EXPECT_TRUE(a == b) << "timeseries.csv differs between the sweep point and the walk alone";
+  EXPECT_EQ(slurp(out / "ground.friction=0.8" / "config.yaml"), slurp(alone / "config.yaml"));
+  fs::remove_all(out);
+  fs::remove_all(alone);
+}
+
+TEST(Studies, SweepRejectsABadValueBeforeAnyWalk) {
+  const fs::path out = tempDir("badsweep");
+  EXPECT_EQ(armswing("sweep --config " + preset("static") + " --vary ground.friction=0.5,-2 --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
