@@ -66,12 +66,17 @@ TEST(Studies, ArmSwingFallsAsTheAllowedMomentGrows) {
   const nlohmann::json points = nlohmann::json::parse(f)["points"];
   ASSERT_EQ(points.size(), 6u);
   double last_swing = 1e9, last_moment = -1.0;
+  const double swing_at_zero = points[0]["shoulder_range_left_deg"].get<double>() + points[0]["shoulder_range_right_deg"].get<double>();
+  const double swing_at_40 = points[5]["shoulder_range_left_deg"].get<double>() + points[5]["shoulder_range_right_deg"].get<double>();
+  EXPECT_GT(swing_at_zero, 10.0 * swing_at_40);
   for (const auto& p : points) {
     ASSERT_EQ(p["status"], "finished") << p.dump();
     const double swing = p["shoulder_range_left_deg"].get<double>() + p["shoulder_range_right_deg"].get<double>();
     const double moment = p["stance_moment_z_rms_Nm"].get<double>();
-    EXPECT_LT(swing, last_swing) << p.dump();
-    EXPECT_GT(moment, last_moment) << p.dump();
+    // Non-increasing swing and non-decreasing moment (both level off once the limit exceeds the
+    // free walk's peak moment); 0.05° / 0.005 N·m absorb the last digits of those plateaus.
+    EXPECT_LE(swing, last_swing + 0.05) << p.dump();
+    EXPECT_GE(moment, last_moment - 0.005) << p.dump();
     last_swing = swing, last_moment = moment;
   }
   fs::remove_all(out);
