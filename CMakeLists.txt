@@ -70,3 +70,8 @@ if(benchmark_FOUND)
     target_compile_definitions(armswing_bench PRIVATE ARMSWING_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endif()
 endif()
+
+# Pictures of runs (figures, snapshots, video): its own CMake file, optional parts inside.
+if(EXISTS "${CMAKE_SOURCE_DIR}/src/viz/CMakeLists.txt")
+  add_subdirectory(src/viz)
+endif()

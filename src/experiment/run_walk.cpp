@@ -143,6 +143,15 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     std::FILE* csv = std::fopen((staging / "timeseries.csv").c_str(), "w");
     if (!csv) throw std::runtime_error("cannot write '" + (staging / "timeseries.csv").string() + "'");
     std::fputs(kHeader, csv);
+    // qpos.csv: the full configuration at the same instants, for replay and rendering.
+    std::FILE* qcsv = std::fopen((staging / "qpos.csv").c_str(), "w");
+    if (!qcsv) throw std::runtime_error("cannot write '" + (staging / "qpos.csv").string() + "'");
+    {
+      const mjModel* m = session.world().model();
+      std::fputs("time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz", qcsv);
+      for (int j = 1; j < m->njnt; ++j) std::fprintf(qcsv, ",%s", mj_id2name(m, mjOBJ_JOINT, j));
+      std::fputs("\n", qcsv);
+    }
 
     const int nu = session.world().model()->nu;
     std::vector<double> peak(nu, 0.0);
@@ -167,7 +176,13 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
       if (c.saturated > 0) ++s.saturated_ticks;
       if (r.joint_limits_active > 0) ++s.joint_limit_ticks;
       arm_swing.add(r);
-      if (ticks % log_every == 0) writeRow(csv, r);
+      if (ticks % log_every == 0) {
+        writeRow(csv, r);
+        const mjtNum* q = session.robot().data()->qpos;
+        std::fprintf(qcsv, "%.4f", r.time);
+        for (int i = 0; i < session.world().model()->nq; ++i) std::fprintf(qcsv, ",%.7f", q[i]);
+        std::fputs("\n", qcsv);
+      }
       ++ticks;
       if (progress) {
         const int percent = static_cast<int>(100.0 * r.time / session.endTime());
@@ -179,6 +194,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     }
     if (progress) std::fprintf(stderr, "\n");
     if (std::fclose(csv) != 0) throw std::runtime_error("error writing timeseries.csv (disk full?)");
+    if (std::fclose(qcsv) != 0) throw std::runtime_error("error writing qpos.csv (disk full?)");
 
     const mjData* d = session.world().data();
     s.status = st == SessionStatus::Finished ? "finished" : st == SessionStatus::Fell ? "fell" : "failed";
