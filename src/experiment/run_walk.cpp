@@ -162,6 +162,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     long ticks = 0;
     int last_percent = -1;
     SessionStatus st = SessionStatus::Running;
+    const auto loop_start = std::chrono::steady_clock::now();
     while (st == SessionStatus::Running) {
       st = session.tick();
       if (st == SessionStatus::Failed) break;
@@ -187,7 +188,11 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
       if (progress) {
         const int percent = static_cast<int>(100.0 * r.time / session.endTime());
         if (percent != last_percent) {
-          std::fprintf(stderr, "\r  walking: t = %6.2f / %.2f s (%3d%%)", r.time, session.endTime(), percent);
+          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+          const double eta = percent > 0 ? elapsed * (100 - percent) / percent : 0.0;
+          const int filled = percent * 30 / 100;
+          std::fprintf(stderr, "\r  walking [%s%s] t = %6.2f / %.2f s, ETA %.0f s ", std::string(filled, '#').c_str(),
+                       std::string(30 - filled, '.').c_str(), r.time, session.endTime(), eta);
           last_percent = percent;
         }
       }

@@ -1,0 +1,108 @@
+// The armswing_render command line: snapshots and videos of run directories, drawn offscreen by
+// MuJoCo's renderer (headless: under xvfb-run).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+#include "sim/mujoco_support.hpp"
+#include "viz/renderer.hpp"
+
+using namespace armswing;
+
+namespace {
+
+// Exit status for bad input (command line, run directory).
+constexpr int kExitBadInput = 2;
+
+// Seconds since `start`.
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// `dir/name`, the default output beside a run's files.
+std::string inRunDir(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  sim::installMujocoHandlers();
+  CLI::App app{"armswing_render: pictures of armswing run directories with MuJoCo's renderer, offscreen.\n"
+               "Headless: xvfb-run -a -s \"-screen 0 1920x1080x24\" armswing_render ..."};
+  app.require_subcommand(1);
+
+  std::string run_dir, free_dir, zero_dir, out;
+  int width = 1280, height = 720, pair_width = 1280, pair_height = 1280, video_width = 1280, video_height = 720;
+  double fps = 30.0, speed = 1.0;
+
+  CLI::App* snap = app.add_subcommand("snapshots", "Three poses (start, middle, end) of the first steady-state left "
+                                                   "stance, side by side, as a PNG");
+  snap->add_option("RUN_DIR", run_dir, "Run directory written by armswing walk")->required();
+  snap->add_option("--out", out, "PNG to write (default: RUN_DIR/snapshots.png)");
+  snap->add_option("--width", width, "Image width, pixels")->capture_default_str()->check(CLI::Range(48, 8192));
+  snap->add_option("--height", height, "Image height, pixels")->capture_default_str()->check(CLI::Range(16, 8192));
+
+  CLI::App* pair = app.add_subcommand("snapshots_pair", "The three poses of two runs, free foot moment above zero "
+                                                        "(the paper's Figs. 6 and 7), as one PNG");
+  pair->add_option("FREE_DIR", free_dir, "Run directory of the free foot moment walk")->required();
+  pair->add_option("ZERO_DIR", zero_dir, "Run directory of the zero foot moment walk")->required();
+  pair->add_option("--out", out, "PNG to write")->required();
+  pair->add_option("--width", pair_width, "Image width, pixels")->capture_default_str()->check(CLI::Range(48, 8192));
+  pair->add_option("--height", pair_height, "Image height (both rows), pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(32, 8192));
+
+  CLI::App* video = app.add_subcommand("video", "The whole run as an H.264 MP4, camera tracking the pelvis from the side");
+  video->add_option("RUN_DIR", run_dir, "Run directory written by armswing walk")->required();
+  video->add_option("--out", out, "MP4 to write (default: RUN_DIR/video.mp4)");
+  video->add_option("--width", video_width, "Frame width, pixels (even)")->capture_default_str()->check(CLI::Range(16, 8192));
+  video->add_option("--height", video_height, "Frame height, pixels (even)")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 8192));
+  video->add_option("--fps", fps, "Frames per second")->capture_default_str()->check(CLI::Range(1.0, 240.0));
+  video->add_option("--speed", speed, "Simulated seconds per video second")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 100.0));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    if (*snap) {
+      const std::string path = out.empty() ? inRunDir(run_dir, "snapshots.png") : out;
+      const viz::SupportPhase s = viz::renderSnapshots(run_dir, path, width, height);
+      std::printf("%s: %dx%d, left stance of step %d (t = %.2f to %.2f s), %.1f s\n", path.c_str(), width, height,
+                  s.step, s.t_start, s.t_end, secondsSince(start));
+    } else if (*pair) {
+      const auto s = viz::renderSnapshotsPair(free_dir, zero_dir, out, pair_width, pair_height);
+      std::printf("%s: %dx%d, left stance of step %d (top) and step %d (bottom), %.1f s\n", out.c_str(), pair_width,
+                  pair_height, s[0].step, s[1].step, secondsSince(start));
+    } else if (*video) {
+      const std::string path = out.empty() ? inRunDir(run_dir, "video.mp4") : out;
+      const viz::VideoOptions options{video_width, video_height, fps, speed, static_cast<bool>(::isatty(STDERR_FILENO))};
+      const int frames = viz::renderVideo(run_dir, path, options);
+      std::printf("%s: %d frames %dx%d at %g fps (%.1f s of video), %.1f s\n", path.c_str(), frames, video_width,
+                  video_height, fps, frames / fps, secondsSince(start));
+    }
+  } catch (const viz::InputError& e) {
+    std::fprintf(stderr, "armswing_render: bad input: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const viz::RenderError& e) {
+    std::fprintf(stderr, "armswing_render: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "armswing_render: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,203 @@
+// Pictures of a recorded run drawn by MuJoCo's own renderer, offscreen in a hidden GLFW window
+// (headless under Xvfb + Mesa): the run read back from its directory, the three-pose snapshots of
+// a left stance (the paper's Figs. 6/7), PNG output, and an H.264 video encoded by ffmpeg.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "experiment/config.hpp"
+#include "sim/mujoco_support.hpp"
+
+// GLFW's window handle (the header stays free of GLFW).
+struct GLFWwindow;
+
+namespace armswing::viz {
+
+// Bad input: a missing or malformed run directory or file, a bad option value (the CLI exits 2).
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The rendering environment failed: no display, no OpenGL, ffmpeg missing or failing (exit 1).
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One contiguous stretch of timeseries.csv rows with the same support and step.
+struct SupportPhase {
+  // "double", "left" or "right".
+  std::string support;
+  // The row's `step` value.
+  int step = 0;
+  // Times of the first and the last row, s.
+  double t_start = 0.0, t_end = 0.0;
+};
+
+// A run directory read back: its configuration, the model it walked in, and its motion.
+struct Run {
+  // The run directory as given.
+  std::string dir;
+  // config.yaml.
+  experiment::Config config;
+  // Human + floor as simulated (floor patch placed), with a checkered floor and a sky for display.
+  sim::ModelPtr model;
+  // qpos.csv: sample times (s, increasing) and one full qpos (nq values) per sample.
+  std::vector<double> times;
+  std::vector<std::vector<double>> qpos;
+  // timeseries.csv's support and step columns as phases, in time order.
+  std::vector<SupportPhase> phases;
+
+  // Index of the qpos sample nearest to time t.
+  size_t sampleAt(double t) const;
+  // The phase holding time t (the nearest one when t is between rows); null when there are none.
+  const SupportPhase* phaseAt(double t) const;
+};
+
+// Reads config.yaml, qpos.csv and timeseries.csv of `dir` and rebuilds the model; InputError names
+// the missing or malformed file.
+Run loadRun(const std::string& dir);
+
+// The stance the snapshots show: the first left single support of the steady state (steps 3 to
+// N-2), else the first left single support of the run; InputError when there is none.
+SupportPhase snapshotStance(const Run& run);
+
+// An 8-bit RGB image, rows top to bottom.
+struct Image {
+  // Size in pixels.
+  int width = 0, height = 0;
+  // width * height * 3 bytes.
+  std::vector<unsigned char> rgb;
+};
+
+// Images of equal height side by side, left to right.
+Image composeRow(const std::vector<Image>& tiles);
+
+// Images of equal width stacked, top to bottom.
+Image composeColumn(const std::vector<Image>& rows);
+
+// Writes a PNG through PATH.partial, renamed when complete; RenderError on failure.
+void writePng(const Image& image, const std::string& path);
+
+// A MuJoCo free camera that tracks the pelvis along x (forward) at a fixed side offset and height.
+struct CameraView {
+  // Free-camera azimuth (90: looking along +y, from the human's right) and elevation (< 0: from above), deg.
+  double azimuth_deg = 90.0, elevation_deg = -10.0;
+  // Distance from the point looked at, m.
+  double distance_m = 3.0;
+  // The point looked at: y and z fixed, x the pelvis', m.
+  double lookat_y_m = 0.0, lookat_z_m = 0.9;
+};
+
+// Snapshot camera: from the front-right side, framing the whole body in a portrait tile.
+CameraView snapshotCamera(const Run& run);
+
+// Video camera: from the right side, framing the whole body and some floor in a landscape frame.
+CameraView videoCamera(const Run& run);
+
+// An OpenGL context current on this thread, on a hidden GLFW window; needs an X display (Xvfb
+// when headless). Construct one before, and destroy it after, every OffscreenRenderer.
+class GlContext {
+ public:
+  // Opens the display and makes the context current; RenderError naming the fix on failure.
+  GlContext();
+  // Destroys the window and terminates GLFW.
+  ~GlContext();
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+// MuJoCo's renderer drawing one model into its offscreen buffer at a fixed image size.
+class OffscreenRenderer {
+ public:
+  // Copies `model` (its offscreen buffer sized width x height) and makes the scene and the
+  // render context in the current GL context.
+  OffscreenRenderer(const mjModel& model, int width, int height);
+  // Frees the render context (the GL context must still be current) and the scene.
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // Draws the model at `qpos` (nq values) seen by `view` with the pelvis' x, and a text overlay
+  // at the top left (left and right columns, may be empty); returns the RGB pixels, bottom row first.
+  const std::vector<unsigned char>& render(const std::vector<double>& qpos, const CameraView& view,
+                                           const std::string& overlay_left, const std::string& overlay_right);
+  // Same, as a top-down Image.
+  Image renderImage(const std::vector<double>& qpos, const CameraView& view, const std::string& overlay_left,
+                    const std::string& overlay_right);
+
+  // Image size, pixels.
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  sim::ModelPtr model_;
+  sim::DataPtr data_;
+  mjvScene scene_;
+  mjvCamera camera_;
+  mjvOption option_;
+  mjrContext context_;
+  int width_ = 0, height_ = 0, pelvis_body_ = -1;
+  std::vector<unsigned char> pixels_;
+};
+
+// ffmpeg reading raw RGB frames (bottom row first) on a pipe and writing an H.264 MP4.
+class VideoEncoder {
+ public:
+  // Starts ffmpeg writing PATH.partial; RenderError when ffmpeg is not installed. Ignores SIGPIPE
+  // process-wide, so a dying ffmpeg makes write() fail instead of killing the process.
+  VideoEncoder(const std::string& path, int width, int height, double fps);
+  // Without finish(): stops ffmpeg and removes PATH.partial.
+  ~VideoEncoder();
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  // Sends one frame of width * height * 3 bytes; RenderError when ffmpeg stopped reading.
+  void write(const std::vector<unsigned char>& frame_bottom_up);
+  // Closes the pipe, checks ffmpeg's exit status, renames PATH.partial to PATH; RenderError on failure.
+  void finish();
+
+ private:
+  std::string path_, partial_;
+  size_t frame_bytes_ = 0;
+  FILE* pipe_ = nullptr;
+};
+
+// Settings of a video.
+struct VideoOptions {
+  // Frame size, pixels (even, for yuv420p).
+  int width = 1280, height = 720;
+  // Frames per second of the file.
+  double fps = 30.0;
+  // Simulated seconds per second of video.
+  double speed = 1.0;
+  // Print the percentage done on stderr.
+  bool progress = false;
+};
+
+// Start, middle and end of the snapshot stance of `run`, drawn side by side into one image of
+// width x height, each labelled with the foot-moment condition, the moment in the stance and the time.
+Image snapshotRow(const Run& run, int width, int height);
+
+// `armswing_render snapshots`: one run's three poses as a PNG of width x height; returns the stance shown.
+SupportPhase renderSnapshots(const std::string& run_dir, const std::string& out_png, int width, int height);
+
+// `armswing_render snapshots_pair`: two runs' rows (free above zero) as a PNG of width x height;
+// returns the stance shown of each.
+std::array<SupportPhase, 2> renderSnapshotsPair(const std::string& free_dir, const std::string& zero_dir, const std::string& out_png,
+                         int width, int height);
+
+// `armswing_render video`: the whole run as an MP4; returns the number of frames.
+int renderVideo(const std::string& run_dir, const std::string& out_mp4, const VideoOptions& options);
+
+}  // namespace armswing::viz
