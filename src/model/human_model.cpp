@@ -352,9 +352,14 @@ HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv
     << "    <light name=\"sun\" pos=\"0 0 4\" dir=\"0 0 -1\" directional=\"true\"/>\n"
     << "    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" friction=\"1 0.005 0.0001\""
     << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.6 0.7 0.6 1\"/>\n"
-    // A floor patch of its own friction; parked far below the floor until a world places it.
-    << "    <geom name=\"floor_patch\" type=\"box\" size=\"0.5 50 0.01\" pos=\"0 0 -100\""
-    << " friction=\"1 0.005 0.0001\" contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.75 0.6 0.45 1\"/>\n"
+    // A floor in three boxes (before, patch, after), for a stretch of other friction; parked far
+    // below the plane until a world places them (and parks the plane instead).
+    << "    <geom name=\"floor_before\" type=\"box\" size=\"1 50 0.05\" pos=\"0 0 -100\""
+    << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.6 0.7 0.6 1\"/>\n"
+    << "    <geom name=\"floor_patch\" type=\"box\" size=\"1 50 0.05\" pos=\"0 0 -100\""
+    << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.75 0.6 0.45 1\"/>\n"
+    << "    <geom name=\"floor_after\" type=\"box\" size=\"1 50 0.05\" pos=\"0 0 -100\""
+    << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.6 0.7 0.6 1\"/>\n"
     << "    <body name=\"pelvis\" pos=\"" << v3(0, 0, z_hip) << "\">\n"
     << "      <freejoint name=\"root\"/>\n"
     << "      " << inertialXml(in_pelvis) << "\n"

@@ -37,8 +37,11 @@ struct JointSpec {
 // Names of the frames the controller uses. All are MJCF body or site names.
 namespace names {
 inline constexpr const char* kFloorGeom = "floor";
-// A box whose top is the floor over a stretch of x, with its own friction (parked at z = −100).
+// The floor as three boxes along x — before, the patch of its own friction, after — whose tops
+// replace the plane when a world has a patch (parked at z = −100 otherwise).
+inline constexpr const char* kFloorBeforeGeom = "floor_before";
 inline constexpr const char* kFloorPatchGeom = "floor_patch";
+inline constexpr const char* kFloorAfterGeom = "floor_after";
 inline constexpr const char* kRootJoint = "root";
 inline constexpr const char* kPelvis = "pelvis";
 inline constexpr const char* kTorso = "torso";

@@ -17,42 +17,6 @@ int requireId(const mjModel* m, int type, const char* name) {
   return id;
 }
 
-// Ids the contact filter needs, looked up once per model.
-struct FilterIds {
-  const mjModel* model = nullptr;
-  int floor = -1, patch = -1;
-  std::array<int, 2> foot{-1, -1}, sole{-1, -1};
-};
-
-// Contact filter (replaces MuJoCo's default, so it re-applies contype/conaffinity): a foot whose
-// sole centre is over the floor patch collides with the patch and not the floor, any other foot
-// with the floor and not the patch. Returns 1 to discard the pair.
-int patchContactFilter(const mjModel* m, mjData* d, int g1, int g2) {
-  const bool compatible = (m->geom_contype[g1] & m->geom_conaffinity[g2]) || (m->geom_contype[g2] & m->geom_conaffinity[g1]);
-  if (!compatible) return 1;
-  thread_local FilterIds ids;
-  if (ids.model != m) {
-    namespace names = armswing::model::names;
-    ids.model = m;
-    ids.floor = mj_name2id(m, mjOBJ_GEOM, names::kFloorGeom);
-    ids.patch = mj_name2id(m, mjOBJ_GEOM, names::kFloorPatchGeom);
-    ids.foot = {mj_name2id(m, mjOBJ_GEOM, names::kFootGeomL), mj_name2id(m, mjOBJ_GEOM, names::kFootGeomR)};
-    ids.sole = {mj_name2id(m, mjOBJ_SITE, names::kSoleSiteL), mj_name2id(m, mjOBJ_SITE, names::kSoleSiteR)};
-  }
-  if (ids.patch < 0 || m->geom_pos[3 * ids.patch + 2] < -1.0) return 0;  // no patch in this world
-  const int ground = (g1 == ids.floor || g1 == ids.patch) ? g1 : ((g2 == ids.floor || g2 == ids.patch) ? g2 : -1);
-  const int other = ground == g1 ? g2 : g1;
-  for (int f = 0; f < 2; ++f) {
-    if (ground < 0 || other != ids.foot[f]) continue;
-    const double x = d->site_xpos[3 * ids.sole[f]];
-    const double lo = m->geom_pos[3 * ids.patch] - m->geom_size[3 * ids.patch];
-    const double hi = m->geom_pos[3 * ids.patch] + m->geom_size[3 * ids.patch];
-    const bool over_patch = x >= lo && x <= hi;
-    return over_patch == (ground == ids.floor) ? 1 : 0;
-  }
-  return 0;
-}
-
 }  // namespace
 
 World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(model)) {
@@ -70,22 +34,34 @@ World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(mod
   m->opt.noslip_iterations = 10;
   // MuJoCo mixes the two geoms' friction by taking the maximum: the feet get the lowest ground
   // friction, so the floor's and the patch's own values decide.
-  m->geom_friction[3 * floor_geom_] = options.friction;
+  ground_geoms_ = {floor_geom_, requireId(m, mjOBJ_GEOM, names::kFloorBeforeGeom),
+                   requireId(m, mjOBJ_GEOM, names::kFloorPatchGeom), requireId(m, mjOBJ_GEOM, names::kFloorAfterGeom)};
+  for (int g : ground_geoms_) m->geom_friction[3 * g] = options.friction;
   double foot_friction = options.friction;
-  patch_geom_ = requireId(m, mjOBJ_GEOM, names::kFloorPatchGeom);
   if (options.patch_friction > 0.0) {
-    const double half = 0.5 * options.patch_length;
-    m->geom_pos[3 * patch_geom_] = options.patch_start + half;
-    m->geom_pos[3 * patch_geom_ + 1] = 0.0;
-    m->geom_pos[3 * patch_geom_ + 2] = -m->geom_size[3 * patch_geom_ + 2];  // top face at z = 0
-    m->geom_size[3 * patch_geom_] = half;
-    const double* sz = m->geom_size + 3 * patch_geom_;
-    m->geom_rbound[patch_geom_] = std::sqrt(sz[0] * sz[0] + sz[1] * sz[1] + sz[2] * sz[2]);
-    m->geom_friction[3 * patch_geom_] = options.patch_friction;
+    // The plane gives way to three abutting boxes whose tops are the floor: x < start, the patch
+    // [start, start + length], and beyond. A foot across a seam touches both sides.
+    constexpr double kHalfThickness = 0.05, kHalfWidth = 50.0, kFar = 100.0;
+    m->geom_pos[3 * floor_geom_ + 2] = -2 * kFar;
+    m->geom_sameframe[floor_geom_] = 0;  // compiled at the body origin: make MuJoCo use geom_pos
+    const double edges[4] = {options.patch_start - kFar, options.patch_start,
+                             options.patch_start + options.patch_length, options.patch_start + options.patch_length + kFar};
+    for (int i = 0; i < 3; ++i) {
+      const int g = ground_geoms_[1 + i];
+      const double half = 0.5 * (edges[i + 1] - edges[i]);
+      m->geom_pos[3 * g] = edges[i] + half;
+      m->geom_pos[3 * g + 1] = 0.0;
+      m->geom_pos[3 * g + 2] = -kHalfThickness;
+      m->geom_size[3 * g] = half;
+      m->geom_size[3 * g + 1] = kHalfWidth;
+      m->geom_size[3 * g + 2] = kHalfThickness;
+      m->geom_rbound[g] = std::sqrt(half * half + kHalfWidth * kHalfWidth + kHalfThickness * kHalfThickness);
+      m->geom_sameframe[g] = 0;
+    }
+    m->geom_friction[3 * ground_geoms_[2]] = options.patch_friction;
     foot_friction = std::min(foot_friction, options.patch_friction);
   }
   for (int g : foot_geom_) m->geom_friction[3 * g] = foot_friction;
-  mjcb_contactfilter = patchContactFilter;
   data_.reset(mj_makeData(m));
   mj_forward(m, data_.get());
 }
@@ -160,7 +136,7 @@ FallCheck World::checkFall(double z_ref_pelvis, double max_drop_m) const {
   const mjData* d = data_.get();
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& con = d->contact[i];
-    const auto ground = [&](int g) { return g == floor_geom_ || g == patch_geom_; };
+    const auto ground = [&](int g) { return std::find(ground_geoms_.begin(), ground_geoms_.end(), g) != ground_geoms_.end(); };
     const int other = ground(con.geom1) ? con.geom2 : (ground(con.geom2) ? con.geom1 : -1);
     if (other < 0 || other == foot_geom_[0] || other == foot_geom_[1]) continue;
     const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, other);

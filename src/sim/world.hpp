@@ -18,7 +18,7 @@ struct WorldOptions {
   // Physics period, s.
   double timestep = 0.001;
   // A floor patch of another friction along x: friction (negative = no patch), near edge x (m),
-  // length (m). A foot whose sole centre is over the patch touches only the patch.
+  // length (m). The floor is then three abutting boxes; a foot across a seam touches both.
   double patch_friction = -1.0, patch_start = 1.0, patch_length = 0.5;
 };
 
@@ -79,7 +79,9 @@ class World {
   ModelPtr model_;
   DataPtr data_;
   std::array<int, 2> sole_site_{}, foot_geom_{};
-  int floor_geom_ = -1, patch_geom_ = -1, pelvis_body_ = -1;
+  int floor_geom_ = -1, pelvis_body_ = -1;
+  // Every geom that can be the ground: plane, box before, patch box, box after.
+  std::array<int, 4> ground_geoms_{};
 };
 
 }  // namespace armswing::sim

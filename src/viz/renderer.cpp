@@ -237,15 +237,11 @@ Run loadRun(const std::string& dir) {
                          sim::WorldOptions{c.ground.friction, c.sim.timestep, c.ground.patch_friction,
                                            c.ground.patch_start, c.ground.patch_length});
   run.model.reset(mj_copyModel(nullptr, world.model()));
-  // Display scale of the body, not of the parked floor patch (z = -100 m): MuJoCo derives the
+  // Display scale of the body, not of the parked floor boxes (z = -100 m): MuJoCo derives the
   // depth range and the shadow map's extent from it, which a 155 m "scene" makes coarse.
   run.model->stat.extent = 2.0 * c.body.height_m;
   run.model->stat.center[0] = run.model->stat.center[1] = 0.0;
   run.model->stat.center[2] = 0.5 * c.body.height_m;
-  // A placed floor patch's top is exactly the floor's plane: lift it 2 mm in the picture so the
-  // two surfaces do not flicker through each other (z-fighting).
-  const int patch = mj_name2id(run.model.get(), mjOBJ_GEOM, model::names::kFloorPatchGeom);
-  if (patch >= 0 && run.model->geom_pos[3 * patch + 2] > -1.0) run.model->geom_pos[3 * patch + 2] += 0.002;
   readQpos((fs::path(dir) / "qpos.csv").string(), run);
   readPhases((fs::path(dir) / "timeseries.csv").string(), run);
   return run;

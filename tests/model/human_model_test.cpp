@@ -289,7 +289,9 @@ TEST(HumanModel, OnlyBodyFloorContacts) {
   auto l = load();
   const int floor = id(l.m.get(), mjOBJ_GEOM, am::names::kFloorGeom);
   const int patch = id(l.m.get(), mjOBJ_GEOM, am::names::kFloorPatchGeom);
-  const auto ground = [&](int g) { return g == floor || g == patch; };
+  const int before = id(l.m.get(), mjOBJ_GEOM, am::names::kFloorBeforeGeom);
+  const int after = id(l.m.get(), mjOBJ_GEOM, am::names::kFloorAfterGeom);
+  const auto ground = [&](int g) { return g == floor || g == patch || g == before || g == after; };
   for (int g = 0; g < l.m->ngeom; ++g) {
     if (ground(g)) continue;
     EXPECT_TRUE(l.m->geom_contype[g] & l.m->geom_conaffinity[floor]) << mj_id2name(l.m.get(), mjOBJ_GEOM, g);
@@ -299,8 +301,8 @@ TEST(HumanModel, OnlyBodyFloorContacts) {
         EXPECT_FALSE(l.m->geom_contype[g] & l.m->geom_conaffinity[h]) << g << "," << h;
       }
   }
-  // The patch is parked well below the floor until a world places it.
-  EXPECT_LT(l.m->geom_pos[3 * patch + 2], -1.0);
+  // The floor boxes are parked well below the floor until a world places them.
+  for (int g : {patch, before, after}) EXPECT_LT(l.m->geom_pos[3 * g + 2], -1.0);
   // Lower the body 1 mm into the floor with a crouch: only foot boxes touch (8 box corners).
   l.d->qpos[2] -= 0.001;
   mj_forward(l.m.get(), l.d.get());

@@ -59,10 +59,11 @@ TEST(ContactWrench, FreeMomentIsTheMomentAboutTheCentreOfPressure) {
 namespace armswing {
 namespace {
 
-// Standing feet over a floor patch touch the patch only, with the patch's friction; off it,
-// the floor with the floor's.
+// Standing feet over a floor patch touch the patch only, with the patch's friction; off it, the
+// floor (its box before the patch) with the floor's. Feet across the patch's edge touch both.
 TEST(FloorPatch, FeetOverThePatchTouchOnlyThePatch) {
   for (const bool over : {true, false}) {
+    SCOPED_TRACE(over ? "over the patch" : "before the patch");
     experiment::Config config = experiment::loadConfig(
         std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml",
         {"ground.friction=0.9", "ground.patch_friction=0.3", over ? "ground.patch_start=-0.5" : "ground.patch_start=2",
@@ -80,6 +81,18 @@ TEST(FloorPatch, FeetOverThePatchTouchOnlyThePatch) {
       EXPECT_DOUBLE_EQ(c.friction[0], over ? 0.3 : 0.9);
     }
   }
+  // Soles centred 6 cm ahead of the ankles at x ≈ 0: a patch from x = 0 leaves heels on the floor.
+  experiment::WalkSession across(experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml",
+                                                        {"ground.patch_friction=0.3", "ground.patch_start=0.0"}));
+  for (int i = 0; i < 200; ++i) across.tick();
+  const mjModel* m = across.world().model();
+  const mjData* d = across.world().data();
+  const int patch = mj_name2id(m, mjOBJ_GEOM, model::names::kFloorPatchGeom);
+  int on_patch = 0, off_patch = 0;
+  for (int i = 0; i < d->ncon; ++i) (d->contact[i].geom1 == patch || d->contact[i].geom2 == patch ? on_patch : off_patch)++;
+  EXPECT_GT(on_patch, 0);
+  EXPECT_GT(off_patch, 0);
+  EXPECT_EQ(across.status(), experiment::SessionStatus::Running);
 }
 
 }  // namespace
