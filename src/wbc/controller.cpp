@@ -84,8 +84,6 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
   }
   result_.tau = Eigen::VectorXd::Zero(k_);
   for (auto& w : result_.wrench_pred) w.setZero();
-  posture_kp_ = Eigen::VectorXd::Constant(k_, gains.posture_kp);
-  posture_kd_ = Eigen::VectorXd::Constant(k_, gains.posture_kd);
   // Joint ranges of the actuated hinges (actuator i drives joint i + 1); unlimited: ±∞.
   const mjModel* m = robot.model();
   q_lo_ = Eigen::VectorXd::Constant(k_, -std::numeric_limits<double>::infinity());
@@ -252,7 +250,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
     const mjtNum* qpos = robot_.data()->qpos;
     const Eigen::Map<const Eigen::VectorXd> q_act(qpos + 7, k_);
     const auto qd_act = robot_.qvel().tail(k_);
-    w.qdd_post = posture_kp_.cwiseProduct(q_nominal_ - q_act) - posture_kd_.cwiseProduct(qd_act);
+    w.qdd_post = gains_.posture_kp * (q_nominal_ - q_act) - gains_.posture_kd * qd_act;
     // Range keeping: inside range_margin of a joint's range limit, a stiff spring and damper push
     // it back, so null-space motion (the arms) does not rest on a limit the controller does not model.
     for (int i = 0; i < k_; ++i) {

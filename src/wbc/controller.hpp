@@ -125,8 +125,6 @@ class WholeBodyController {
   const robot::RobotView& robot_;
   FrameIds ids_;
   Eigen::VectorXd q_nominal_, torque_limit_;
-  // Per-joint posture gains (k): stiffness 1/s², damping 1/s.
-  Eigen::VectorXd posture_kp_, posture_kd_;
   // Actuated joint ranges (rad) from the model, and the range-keeping margins (rad).
   Eigen::VectorXd q_lo_, q_hi_, range_margin_;
   // Range keeping in the posture level: stiffness (1/s²) and damping (1/s) inside the margin.
