@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "experiment/config.hpp"
+#include "experiment/interrupt.hpp"
 #include "experiment/run_walk.hpp"
 #include "experiment/studies.hpp"
 #include "model/human_model.hpp"
@@ -124,6 +125,7 @@ int cmdSweep(const std::string& config_path, const std::vector<std::string>& set
 
 int main(int argc, char** argv) {
   sim::installMujocoHandlers();
+  experiment::installInterruptHandlers();
   CLI::App app{"armswing: whole-body controlled human walking in MuJoCo, and where arm swing comes from "
                "(Park 2008)"};
   app.require_subcommand(1);
@@ -176,6 +178,9 @@ int main(int argc, char** argv) {
     if (*mdl) return cmdModel(sets, model_out);
     if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs);
     if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
+  } catch (const experiment::Interrupted&) {
+    std::fprintf(stderr, "\narmswing: interrupted; finished run directories are kept, nothing half-written is left\n");
+    return 130;
   } catch (const experiment::ConfigError& e) {
     std::fprintf(stderr, "armswing: config error: %s\n", e.what());
     return kExitBadInput;

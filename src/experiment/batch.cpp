@@ -1,5 +1,9 @@
 #include "experiment/batch.hpp"
 
+#include <cerrno>
+
+#include "experiment/interrupt.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -49,12 +53,16 @@ std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const
   size_t next = 0, done = 0;
   const auto start = std::chrono::steady_clock::now();
   while (done < jobs.size()) {
+    // Interrupted: start nothing new; the running walks got the signal too and clean up.
+    if (interruptRequested()) next = jobs.size();
+    if (running.empty() && next == jobs.size()) break;
     while (next < jobs.size() && static_cast<int>(running.size()) < std::max(1, parallel)) {
       running[spawnWalk(jobs[next], (fs::path(log_dir) / (jobs[next].label + ".log")).string())] = next;
       ++next;
     }
     int raw = 0;
     const pid_t pid = ::waitpid(-1, &raw, 0);
+    if (pid < 0 && errno == EINTR) continue;
     if (pid < 0) throw std::runtime_error("lost track of the walk processes");
     const auto it = running.find(pid);
     if (it == running.end()) continue;
@@ -70,6 +78,7 @@ std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const
       if (done == jobs.size()) std::fprintf(stderr, "\n");
     }
   }
+  if (progress && done < jobs.size()) std::fprintf(stderr, "\n");
   return status;
 }
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "experiment/interrupt.hpp"
 #include "experiment/walk_session.hpp"
 
 namespace armswing::experiment {
@@ -164,6 +165,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     SessionStatus st = SessionStatus::Running;
     const auto loop_start = std::chrono::steady_clock::now();
     while (st == SessionStatus::Running) {
+      if (interruptRequested()) throw Interrupted();
       st = session.tick();
       if (st == SessionStatus::Failed) break;
       const TickRecord& r = session.record();

@@ -6,6 +6,7 @@
 
 #include "experiment/batch.hpp"
 #include "experiment/config.hpp"
+#include "experiment/interrupt.hpp"
 
 namespace armswing::experiment {
 
@@ -143,6 +144,7 @@ nlohmann::json reproduce(const std::string& config_dir, const std::string& out_d
     g["claims"] = claimsFor(g["free"], g["zero"]);
     comparison[gait] = g;
   }
+  if (interruptRequested()) throw Interrupted();  // the finished run directories stay
   writeFileAtomically((fs::path(out_dir) / "comparison.json").string(), comparison.dump(2) + "\n");
   return comparison;
 }
@@ -169,9 +171,11 @@ nlohmann::json sweep(const std::string& config_path, const std::vector<std::stri
     row.update(runMetrics(jobs[i].out_dir, status[i]));
     table.push_back(row);
   }
+  // Interrupted or not, the table lists every point; unfinished ones have status "error".
   writeFileAtomically((fs::path(out_dir) / "sweep.json").string(),
                       ordered_json{{"vary", vary_key}, {"set", sets}, {"config", config_path}, {"points", table}}.dump(2) + "\n");
   writeFileAtomically((fs::path(out_dir) / "sweep.csv").string(), toCsv(table));
+  if (interruptRequested()) throw Interrupted();
   return table;
 }
 
