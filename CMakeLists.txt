@@ -72,6 +72,10 @@ if(benchmark_FOUND)
 endif()
 
 # Pictures of runs (figures, snapshots, video): its own CMake file, optional parts inside.
-if(EXISTS "${CMAKE_SOURCE_DIR}/src/viz/CMakeLists.txt")
-  add_subdirectory(src/viz)
+add_subdirectory(src/viz)
+# `armswing report` runs src/viz/report.py with the renderer built here.
+target_compile_definitions(armswing PRIVATE ARMSWING_VIZ_DIR="${CMAKE_SOURCE_DIR}/src/viz")
+if(TARGET armswing_render)
+  target_compile_definitions(armswing PRIVATE ARMSWING_RENDER_BINARY="$<TARGET_FILE:armswing_render>")
+  add_dependencies(armswing armswing_render)
 endif()

@@ -6,7 +6,9 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake libmujoco-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libbenchmark-dev libmujoco-samples
           # pictures: matplotlib figures, MuJoCo offscreen rendering under Xvfb, ffmpeg video
-          python3-matplotlib libglfw3-dev liblodepng-dev libgl-dev libgl1-mesa-dri xvfb xauth ffmpeg)
+          python3-matplotlib libglfw3-dev liblodepng-dev libgl-dev libgl1-mesa-dri xvfb xauth ffmpeg
+          # the report page's browser test
+          chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

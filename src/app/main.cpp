@@ -4,7 +4,11 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
@@ -12,6 +16,8 @@
 #include "experiment/studies.hpp"
 #include "model/human_model.hpp"
 #include "sim/mujoco_support.hpp"
+
+extern char** environ;
 
 using namespace armswing;
 
@@ -54,14 +60,40 @@ int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) 
   return 0;
 }
 
+// `armswing report`: src/viz/report.py (figures, snapshots, videos, tables) → DIR/report.html.
+// Returns the script's exit status.
+int cmdReport(const std::string& dir, bool video) {
+#ifndef ARMSWING_RENDER_BINARY
+  std::fprintf(stderr, "armswing: report needs armswing_render, which was not built (install libglfw3-dev liblodepng-dev, "
+                       "rerun scripts/setup.sh)\n");
+  return 1;
+#else
+  const char* python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+  std::vector<std::string> args = {python, ARMSWING_VIZ_DIR "/report.py", dir, "--render", ARMSWING_RENDER_BINARY};
+  if (!video) args.push_back("--no-video");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0) {
+    std::fprintf(stderr, "armswing: cannot run %s (apt-get install python3-matplotlib)\n", python);
+    return 1;
+  }
+  int raw = 0;
+  while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 1;
+#endif
+}
+
 // Number of walks to run at once: the machine's cores unless --jobs says otherwise.
 int parallelJobs(int requested) {
   const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
   return requested > 0 ? requested : static_cast<int>(cores > 0 ? cores : 1);
 }
 
-// `armswing reproduce`: the paper's four runs and the claims.
-int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int jobs) {
+// `armswing reproduce`: the paper's four runs and the claims, then the report page.
+int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int jobs, bool report) {
   const nlohmann::json c = experiment::reproduce(config_dir, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
   std::printf("%s/comparison.json (steady state: steps 3 to N-2)\n", out_dir.c_str());
   std::printf("  %-7s %-5s %-9s %12s %12s %9s %9s %9s %11s\n", "gait", "cond", "status", "range L/R°", "", "corr LR",
@@ -81,7 +113,10 @@ int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int 
     }
   }
   std::printf("claims:\n%s", experiment::claimsTable(c).c_str());
-  return 0;
+  if (!report) return 0;
+  std::printf("writing %s/report.html (figures, snapshots, videos)\n", out_dir.c_str());
+  std::fflush(stdout);
+  return cmdReport(out_dir, true);
 }
 
 // Splits "key=v1,v2,..." into the key and its values.
@@ -152,6 +187,15 @@ int main(int argc, char** argv) {
   rep->add_option("--out", reproduce_out, "Output directory")->capture_default_str();
   rep->add_option("--configs", config_dir, "Folder holding static.yaml and dynamic.yaml")->capture_default_str();
   rep->add_option("--jobs", jobs, "Walks at once (default: the machine's cores)");
+  bool no_report = false;
+  rep->add_flag("--no-report", no_report, "Skip the report page (figures, snapshots, videos)");
+
+  std::string report_dir;
+  bool report_no_video = false;
+  CLI::App* rpt = app.add_subcommand("report", "One HTML page for a reproduce run directory: figures, snapshots, "
+                                               "videos, the comparison and the configs (DIR/report.html)");
+  rpt->add_option("DIR", report_dir, "A directory written by `armswing reproduce`")->required()->check(CLI::ExistingDirectory);
+  rpt->add_flag("--no-video", report_no_video, "Leave the videos out (faster)");
 
   std::string sweep_out = "runs/sweep", vary;
   CLI::App* swp = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value");
@@ -176,7 +220,8 @@ int main(int argc, char** argv) {
   try {
     if (*walk) return cmdWalk(config_path, sets, out_dir);
     if (*mdl) return cmdModel(sets, model_out);
-    if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs);
+    if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs, !no_report);
+    if (*rpt) return cmdReport(report_dir, !report_no_video);
     if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
   } catch (const experiment::Interrupted&) {
     std::fprintf(stderr, "\narmswing: interrupted; finished run directories are kept, nothing half-written is left\n");

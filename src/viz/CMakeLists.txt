@@ -28,7 +28,6 @@ else()
   message(STATUS "armswing_render skipped: needs GLFW 3.3 and lodepng (apt-get install libglfw3-dev liblodepng-dev)")
 endif()
 
-# The plotting part, maintained separately.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake")
-  include("${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake")
-endif()
+# The plotting part and the report page (Python), maintained separately.
+include("${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/report.cmake")

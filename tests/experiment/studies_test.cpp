@@ -33,7 +33,7 @@ std::string preset(const char* name) { return std::string(ARMSWING_SOURCE_DIR) +
 
 TEST(Studies, ReproduceShowsTheTradeOffAndTheSameTracking) {
   const fs::path out = tempDir("reproduce");
-  ASSERT_EQ(armswing("reproduce --out " + out.string()), 0);
+  ASSERT_EQ(armswing("reproduce --no-report --out " + out.string()), 0);
   std::ifstream f(out / "comparison.json");
   const nlohmann::json c = nlohmann::json::parse(f);
   for (const char* run : {"static_free", "static_zero", "dynamic_free", "dynamic_zero"}) {
