@@ -49,7 +49,7 @@ for gait in static dynamic; do
 done
 out="$tmp/rep"
 t0=$SECONDS
-"$armswing" reproduce --configs "$tmp/configs" --out "$out" > "$tmp/reproduce.log" 2>&1 ||
+"$armswing" reproduce --no-report --configs "$tmp/configs" --out "$out" > "$tmp/reproduce.log" 2>&1 ||
   { tail -n 30 "$tmp/reproduce.log" >&2; fail "armswing reproduce failed"; }
 echo "Viz.Report: reproduce (6 steps) took $((SECONDS - t0)) s"
 
