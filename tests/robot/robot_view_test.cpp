@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
 
@@ -28,15 +30,21 @@ SitePose sitePoseAt(const mjModel* m, const mjData* d0, int site, double h) {
   return out;
 }
 
-// J q̇ of a site at the state q ⊕ q̇h (velocity unchanged).
-Eigen::Matrix<double, 6, 1> siteVelocityAt(const mjModel* m, const mjData* d0, int site, double h) {
-  robot::RobotView view(m);
+// A robot view at the state q ⊕ q̇h with the same velocity q̇.
+std::unique_ptr<robot::RobotView> viewShiftedAlongVelocity(const mjModel* m, const mjData* d0, double h) {
+  auto view = std::make_unique<robot::RobotView>(m);
   std::vector<double> q(d0->qpos, d0->qpos + m->nq);
   mj_integratePos(m, q.data(), d0->qvel, h);
-  view.update(q.data(), d0->qvel);
+  view->update(q.data(), d0->qvel);
+  return view;
+}
+
+// J q̇ of a site at the state q ⊕ q̇h (velocity unchanged).
+Eigen::Matrix<double, 6, 1> siteVelocityAt(const mjModel* m, const mjData* d0, int site, double h) {
+  const auto view = viewShiftedAlongVelocity(m, d0, h);
   Eigen::MatrixXd J(6, m->nv);
-  view.siteJacobian(site, J);
-  return J * view.qvel();
+  view->siteJacobian(site, J);
+  return J * view->qvel();
 }
 
 TEST(RobotView, InertiaEqualsInverseDynamicsColumns) {
@@ -106,14 +114,11 @@ TEST(RobotView, ComJacobianAndBiasMatchFiniteDifferences) {
   const Eigen::Vector3d jdqd = view.comBiasAcceleration();
   const double h = 1e-6;
   auto comAndVel = [&](double s, Eigen::Vector3d& p, Eigen::Vector3d& vel) {
-    robot::RobotView w(m);
-    std::vector<double> q(f.data->qpos, f.data->qpos + m->nq);
-    mj_integratePos(m, q.data(), f.data->qvel, s);
-    w.update(q.data(), f.data->qvel);
+    const auto w = viewShiftedAlongVelocity(m, f.data.get(), s);
     Eigen::MatrixXd Jw(3, m->nv);
-    w.comJacobian(Jw);
-    p = w.p_W_com();
-    vel = Jw * w.qvel();
+    w->comJacobian(Jw);
+    p = w->p_W_com();
+    vel = Jw * w->qvel();
   };
   Eigen::Vector3d pa, va, pb, vb;
   comAndVel(-h, pa, va);
@@ -130,15 +135,12 @@ TEST(RobotView, BodyBiasAccelerationMatchesFiniteDifference) {
   const int body = mj_name2id(m, mjOBJ_BODY, model::names::kTorso);
   const double h = 1e-6;
   auto vel = [&](double s) {
-    robot::RobotView w(m);
-    std::vector<double> q(f.data->qpos, f.data->qpos + m->nq);
-    mj_integratePos(m, q.data(), f.data->qvel, s);
-    w.update(q.data(), f.data->qvel);
+    const auto w = viewShiftedAlongVelocity(m, f.data.get(), s);
     Eigen::MatrixXd Jp(3, m->nv), Jr(3, m->nv);
-    w.bodyLinearJacobian(body, Jp);
-    w.bodyAngularJacobian(body, Jr);
+    w->bodyLinearJacobian(body, Jp);
+    w->bodyAngularJacobian(body, Jr);
     Eigen::Matrix<double, 6, 1> out;
-    out << Jp * w.qvel(), Jr * w.qvel();
+    out << Jp * w->qvel(), Jr * w->qvel();
     return out;
   };
   const Eigen::Matrix<double, 6, 1> fd = (vel(h) - vel(-h)) / (2 * h);
