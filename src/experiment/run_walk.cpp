@@ -157,9 +157,9 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     const int nu = session.world().model()->nu;
     std::vector<double> peak(nu, 0.0);
     Rms com, swing, pelvis, chest, head;
-    ArmSwingAccumulator arm_swing(config.gait.steps, std::max(1L, std::lround(0.01 / config.sim.timestep)));
-    const double dt = config.sim.timestep;
-    const long log_every = std::max(1L, std::lround(0.01 / dt));
+    // One log row (and one arm-swing sample) every 10 ms.
+    const long log_every = std::max(1L, std::lround(0.01 / config.sim.timestep));
+    ArmSwingAccumulator arm_swing(config.gait.steps, log_every);
     long ticks = 0;
     int last_percent = -1;
     SessionStatus st = SessionStatus::Running;
