@@ -7,6 +7,8 @@
 #   double:single = 2:3      -> double_support_ratio 0.4 (0.8 s double, 1.2 s single)
 #   8 steps of 0.25 m, sole centres 0.18 m apart, swing sole lifted 5 cm
 #   stance-foot vertical moment left free (no yaw-moment constraint)
+#   posture gains (the arms' only hold) = the dynamic preset's, time-scaled to its 4x longer
+#   half period: kp 25/4^2, kd 10/4, so the arm spring is as slow relative to the gait
 # Keys not listed keep their defaults; `armswing walk --help` lists every key.
 gait:
   type: static
@@ -18,3 +20,5 @@ gait:
   swing_height: 0.05       # m
 control:
   foot_moment: free
+  posture_kp: 1.5625       # 1/s^2
+  posture_kd: 2.5          # 1/s
