@@ -15,35 +15,13 @@
 #include <sstream>
 
 #include "model/human_model.hpp"
-#include "sim/world.hpp"
+#include "viz/glfw_display.hpp"
 
 namespace armswing::viz {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-// Display-only assets spliced into the MJCF: a sky gradient and a checkered floor (0.5 m squares),
-// so motion reads against the ground. Physics is untouched: materials carry no dynamics.
-constexpr const char* kDisplayAssets =
-    "  <asset>\n"
-    "    <texture name=\"viz_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.95 0.96 0.98\""
-    " rgb2=\"0.62 0.70 0.80\" width=\"256\" height=\"256\"/>\n"
-    "    <texture name=\"viz_floor\" type=\"2d\" builtin=\"checker\" rgb1=\"1 1 1\" rgb2=\"0.8 0.82 0.8\""
-    " width=\"256\" height=\"256\"/>\n"
-    "    <material name=\"viz_floor\" texture=\"viz_floor\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
-    "  </asset>\n";
-
-// The MJCF with the display assets and the floor's material; unchanged if its layout is not the expected one.
-std::string withDisplayAssets(std::string mjcf) {
-  const std::string floor_tag = "<geom name=\"" + std::string(model::names::kFloorGeom) + "\" ";
-  const size_t floor = mjcf.find(floor_tag);
-  const size_t worldbody = mjcf.find("<worldbody>");
-  if (floor == std::string::npos || worldbody == std::string::npos || worldbody > floor) return mjcf;
-  mjcf.insert(floor + floor_tag.size(), "material=\"viz_floor\" ");
-  mjcf.insert(worldbody, kDisplayAssets);
-  return mjcf;
-}
 
 // The fields of one CSV line (no quoting: armswing's files have none).
 std::vector<std::string> splitCsv(const std::string& line) {
@@ -136,29 +114,6 @@ void readPhases(const std::string& path, Run& run) {
   }
 }
 
-// InputError unless `path` can take a new file: its folder exists, and nothing but a regular file
-// is there already (a device or a folder must not be replaced by the rename from PATH.partial).
-void requireOutputPath(const std::string& path) {
-  const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent)) {
-    throw InputError("output folder '" + parent.string() + "' does not exist (create it first)");
-  }
-  if (fs::exists(path) && !fs::is_regular_file(path)) {
-    throw InputError("output '" + path + "' exists and is not a regular file");
-  }
-}
-
-// The foot-moment condition of a run, as its label says it.
-std::string conditionLabel(const experiment::Config& config) {
-  std::string label = "foot moment " + experiment::toString(config.control.foot_moment);
-  if (config.control.foot_moment == experiment::FootMomentMode::Limit) {
-    char bound[32];
-    std::snprintf(bound, sizeof(bound), " %.3g N m", config.control.foot_moment_limit);
-    label += bound;
-  }
-  return label;
-}
-
 // The first `width` columns of an image.
 Image cropWidth(const Image& image, int width) {
   if (width >= image.width) return image;
@@ -176,12 +131,6 @@ std::string shellQuote(const std::string& s) {
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
-
-// The last message GLFW reported.
-std::string g_glfw_error;
-
-// GLFW error callback: keeps the message for the exception.
-void onGlfwError(int code, const char* description) { g_glfw_error = description ? description : "unknown error"; }
 
 }  // namespace
 
@@ -226,22 +175,11 @@ Run loadRun(const std::string& dir) {
   } catch (const experiment::ConfigError& e) {
     throw InputError(config_path + ": " + e.what());
   }
-  model::HumanModel human;
   try {
-    human = model::buildHumanModel(run.config.body);
+    run.model = makeDisplayModel(model::buildHumanModel(run.config.body), run.config);
   } catch (const std::invalid_argument& e) {
     throw InputError(config_path + ": " + e.what());
   }
-  const experiment::Config& c = run.config;
-  const sim::World world(sim::loadModelFromString(withDisplayAssets(human.mjcf)),
-                         sim::WorldOptions{c.ground.friction, c.sim.timestep, c.ground.patch_friction,
-                                           c.ground.patch_start, c.ground.patch_length});
-  run.model.reset(mj_copyModel(nullptr, world.model()));
-  // Display scale of the body, not of the parked floor boxes (z = -100 m): MuJoCo derives the
-  // depth range and the shadow map's extent from it, which a 155 m "scene" makes coarse.
-  run.model->stat.extent = 2.0 * c.body.height_m;
-  run.model->stat.center[0] = run.model->stat.center[1] = 0.0;
-  run.model->stat.center[2] = 0.5 * c.body.height_m;
   readQpos((fs::path(dir) / "qpos.csv").string(), run);
   readPhases((fs::path(dir) / "timeseries.csv").string(), run);
   return run;
@@ -308,6 +246,25 @@ void writePng(const Image& image, const std::string& path) {
   }
 }
 
+Image fromBottomUp(const unsigned char* rgb_bottom_up, int width, int height) {
+  Image image{width, height, std::vector<unsigned char>(3 * static_cast<size_t>(width) * height)};
+  const size_t row = 3 * static_cast<size_t>(width);
+  for (int y = 0; y < height; ++y) {
+    std::memcpy(&image.rgb[row * y], &rgb_bottom_up[row * (height - 1 - y)], row);
+  }
+  return image;
+}
+
+void requireOutputPath(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent)) {
+    throw InputError("output folder '" + parent.string() + "' does not exist (create it first)");
+  }
+  if (fs::exists(path) && !fs::is_regular_file(path)) {
+    throw InputError("output '" + path + "' exists and is not a regular file");
+  }
+}
+
 CameraView snapshotCamera(const Run& run) {
   const double h = run.config.body.height_m;
   return CameraView{125.0, -8.0, 1.55 * h, 0.0, 0.5 * h};
@@ -319,26 +276,8 @@ CameraView videoCamera(const Run& run) {
 }
 
 GlContext::GlContext() {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    throw RenderError("no display (DISPLAY is not set): run under a virtual X server, e.g. "
-                      "xvfb-run -a -s \"-screen 0 1920x1080x24\" armswing_render ... (Debian: apt-get install xvfb xauth)");
-  }
-  glfwSetErrorCallback(onGlfwError);
-  if (glfwInit() != GLFW_TRUE) {
-    throw RenderError("cannot open the X display '" + std::string(display) + "' (GLFW: " + g_glfw_error +
-                      "): is the X server running? Headless: xvfb-run -a -s \"-screen 0 1920x1080x24\" armswing_render ...");
-  }
-  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-  glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_FALSE);
-  window_ = glfwCreateWindow(64, 64, "armswing_render", nullptr, nullptr);
-  if (!window_) {
-    const std::string why = g_glfw_error;
-    glfwTerminate();
-    throw RenderError("no OpenGL context on display '" + std::string(display) + "' (GLFW: " + why +
-                      "): install Mesa's OpenGL drivers (apt-get install libgl1-mesa-dri)");
-  }
-  glfwMakeContextCurrent(window_);
+  initGlfw("armswing_render");
+  window_ = createGlfwWindow(64, 64, "armswing_render", false, false);
 }
 
 GlContext::~GlContext() {
@@ -391,18 +330,7 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const std::vector<do
   mju_copy(data_->qpos, qpos.data(), model_->nq);
   mju_zero(data_->qvel, model_->nv);
   mj_forward(model_.get(), data_.get());
-  // Directional lights (the sun) follow the pelvis: their shadow map covers only stat.extent around them.
-  for (int i = 0; i < model_->nlight; ++i) {
-    if (!model_->light_directional[i]) continue;
-    data_->light_xpos[3 * i] = data_->xpos[3 * pelvis_body_];
-    data_->light_xpos[3 * i + 1] = data_->xpos[3 * pelvis_body_ + 1];
-  }
-  camera_.lookat[0] = data_->xpos[3 * pelvis_body_];
-  camera_.lookat[1] = view.lookat_y_m;
-  camera_.lookat[2] = view.lookat_z_m;
-  camera_.distance = view.distance_m;
-  camera_.azimuth = view.azimuth_deg;
-  camera_.elevation = view.elevation_deg;
+  followPelvis(*model_, *data_, pelvis_body_, view, camera_);
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   const mjrRect viewport{0, 0, width_, height_};
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
@@ -416,13 +344,7 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const std::vector<do
 
 Image OffscreenRenderer::renderImage(const std::vector<double>& qpos, const CameraView& view,
                                      const std::string& overlay_left, const std::string& overlay_right) {
-  const std::vector<unsigned char>& bottom_up = render(qpos, view, overlay_left, overlay_right);
-  Image image{width_, height_, std::vector<unsigned char>(bottom_up.size())};
-  const size_t row = 3 * static_cast<size_t>(width_);
-  for (int y = 0; y < height_; ++y) {
-    std::memcpy(&image.rgb[row * y], &bottom_up[row * (height_ - 1 - y)], row);
-  }
-  return image;
+  return fromBottomUp(render(qpos, view, overlay_left, overlay_right).data(), width_, height_);
 }
 
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height, double fps)

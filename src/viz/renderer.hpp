@@ -13,23 +13,13 @@
 
 #include "experiment/config.hpp"
 #include "sim/mujoco_support.hpp"
+#include "viz/display.hpp"
+#include "viz/errors.hpp"
 
 // GLFW's window handle (the header stays free of GLFW).
 struct GLFWwindow;
 
 namespace armswing::viz {
-
-// Bad input: a missing or malformed run directory or file, a bad option value (the CLI exits 2).
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// The rendering environment failed: no display, no OpenGL, ffmpeg missing or failing (exit 1).
-class RenderError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // One contiguous stretch of timeseries.csv rows with the same support and step.
 struct SupportPhase {
@@ -86,15 +76,12 @@ Image composeColumn(const std::vector<Image>& rows);
 // Writes a PNG through PATH.partial, renamed when complete; RenderError on failure.
 void writePng(const Image& image, const std::string& path);
 
-// A MuJoCo free camera that tracks the pelvis along x (forward) at a fixed side offset and height.
-struct CameraView {
-  // Free-camera azimuth (90: looking along +y, from the human's right) and elevation (< 0: from above), deg.
-  double azimuth_deg = 90.0, elevation_deg = -10.0;
-  // Distance from the point looked at, m.
-  double distance_m = 3.0;
-  // The point looked at: y and z fixed, x the pelvis', m.
-  double lookat_y_m = 0.0, lookat_z_m = 0.9;
-};
+// An Image of width x height from RGB pixels read back from OpenGL (bottom row first).
+Image fromBottomUp(const unsigned char* rgb_bottom_up, int width, int height);
+
+// InputError unless `path` can take a new file: its folder exists, and nothing but a regular file
+// is there already (a device or a folder must not be replaced by the rename from PATH.partial).
+void requireOutputPath(const std::string& path);
 
 // Snapshot camera: from the front-right side, framing the whole body in a portrait tile.
 CameraView snapshotCamera(const Run& run);
