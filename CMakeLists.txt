@@ -79,3 +79,8 @@ if(TARGET armswing_render)
   target_compile_definitions(armswing PRIVATE ARMSWING_RENDER_BINARY="$<TARGET_FILE:armswing_render>")
   add_dependencies(armswing armswing_render)
 endif()
+# `armswing view` runs the live viewer built here.
+if(TARGET armswing_view)
+  target_compile_definitions(armswing PRIVATE ARMSWING_VIEW_BINARY="$<TARGET_FILE:armswing_view>")
+  add_dependencies(armswing armswing_view)
+endif()

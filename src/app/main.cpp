@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
@@ -84,6 +85,39 @@ int cmdReport(const std::string& dir, bool video) {
   }
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : 1;
 #endif
+}
+
+// Where armswing_view is: the path it was built at, else beside this executable; empty when neither exists.
+std::string viewBinary() {
+#ifdef ARMSWING_VIEW_BINARY
+  if (::access(ARMSWING_VIEW_BINARY, X_OK) == 0) return ARMSWING_VIEW_BINARY;
+#endif
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+  if (n <= 0) return "";
+  std::string beside(self, static_cast<size_t>(n));
+  beside = beside.substr(0, beside.rfind('/') + 1) + "armswing_view";
+  return ::access(beside.c_str(), X_OK) == 0 ? beside : "";
+}
+
+// `armswing view`: replaces this process by armswing_view with the same arguments (the viewer
+// holds the OpenGL code; armswing stays free of it). Returns only when it cannot be started.
+int cmdView(const std::vector<std::string>& args) {
+  const std::string binary = viewBinary();
+  if (binary.empty()) {
+    std::fprintf(stderr, "armswing: view needs armswing_view, which was not built (install libglfw3-dev "
+                         "liblodepng-dev, rerun scripts/setup.sh or cmake)\n");
+    return 1;
+  }
+  std::vector<std::string> all = {binary};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  ::execv(binary.c_str(), argv.data());
+  std::fprintf(stderr, "armswing: cannot run %s: %s\n", binary.c_str(), std::strerror(errno));
+  return 1;
 }
 
 // Number of walks to run at once: the machine's cores unless --jobs says otherwise.
@@ -206,6 +240,14 @@ int main(int argc, char** argv) {
   swp->add_option("--jobs", jobs, "Walks at once (default: the machine's cores)");
   swp->footer(keys_help);
 
+  CLI::App* view = app.add_subcommand("view", "Walk live in a window, in real time: keys switch the foot moment "
+                                             "free/zero mid-walk, pause, slow down, reset (runs armswing_view; "
+                                             "`armswing view --help` lists its options and keys)");
+  // Every argument after `view` is armswing_view's, --help included.
+  view->prefix_command();
+  view->allow_extras();
+  view->set_help_flag();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -223,6 +265,7 @@ int main(int argc, char** argv) {
     if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs, !no_report);
     if (*rpt) return cmdReport(report_dir, !report_no_video);
     if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
+    if (*view) return cmdView(view->remaining());
   } catch (const experiment::Interrupted&) {
     std::fprintf(stderr, "\narmswing: interrupted; finished run directories are kept, nothing half-written is left\n");
     return 130;
