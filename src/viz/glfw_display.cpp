@@ -41,13 +41,10 @@ void initGlfw(const std::string& program) {
 GLFWwindow* createGlfwWindow(int width, int height, const std::string& title, bool visible, bool double_buffered) {
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
   glfwWindowHint(GLFW_DOUBLEBUFFER, double_buffered ? GLFW_TRUE : GLFW_FALSE);
-  glfwWindowHint(GLFW_SAMPLES, visible ? 4 : 0);
+  // No multisampling: software OpenGL (Mesa's llvmpipe, as under Xvfb) draws a 4x multisampled
+  // 1280x720 window at 1-2 frames per second, a plain one at real-time rates.
+  glfwWindowHint(GLFW_SAMPLES, 0);
   GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
-  if (!window && visible) {
-    // No multisampled visual (some X servers): plain one.
-    glfwWindowHint(GLFW_SAMPLES, 0);
-    window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
-  }
   if (!window) {
     const std::string why = g_glfw_error;
     glfwTerminate();
