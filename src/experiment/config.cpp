@@ -507,8 +507,28 @@ void readMap(const YAML::Node& map, const std::string& prefix, const std::string
   }
 }
 
-// Reads the YAML file at `path` into `config`; throws ConfigError naming the file.
-void readFile(const std::string& path, Config& config, Origins& origins) {
+// Reads YAML `text` into `config`; `source` names the text ("file.yaml") in messages.
+void readText(const std::string& text, const std::string& source, Config& config,
+              Origins& origins) {
+  YAML::Node doc;
+  try {
+    doc = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("config file '" + source + "' is not valid YAML: line " +
+                      std::to_string(e.mark.line + 1) + ", column " +
+                      std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (doc.IsNull()) return;
+  if (!doc.IsMap())
+    throw ConfigError("config file '" + source +
+                      "' must hold a map of key groups (body:, gait:, ...), got " +
+                      describeNode(doc));
+  std::set<std::string> seen;
+  readMap(doc, "", source, config, origins, seen);
+}
+
+// The whole text of the file at `path`; throws ConfigError naming the file.
+std::string readFile(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw ConfigError("config file '" + path + "' does not exist");
@@ -517,32 +537,23 @@ void readFile(const std::string& path, Config& config, Origins& origins) {
   if (!in) throw ConfigError("config file '" + path + "' cannot be opened");
   std::stringstream text;
   text << in.rdbuf();
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    throw ConfigError("config file '" + path + "' is not valid YAML: line " +
-                      std::to_string(e.mark.line + 1) + ", column " +
-                      std::to_string(e.mark.column + 1) + ": " + e.msg);
-  }
-  if (doc.IsNull()) return;
-  if (!doc.IsMap())
-    throw ConfigError("config file '" + path +
-                      "' must hold a map of key groups (body:, gait:, ...), got " +
-                      describeNode(doc));
-  std::set<std::string> seen;
-  readMap(doc, "", path, config, origins, seen);
+  return text.str();
 }
 
 }  // namespace
 
-Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides) {
+Config parseConfig(const std::string& yaml_text, const std::string& source_name,
+                   const std::vector<std::string>& overrides) {
   Config config;
   Origins origins;
-  if (!yaml_path.empty()) readFile(yaml_path, config, origins);
+  readText(yaml_text, source_name, config, origins);
   for (const std::string& o : overrides) applyOne(config, o, origins);
   checkRelations(config, origins);
   return config;
+}
+
+Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides) {
+  return parseConfig(yaml_path.empty() ? "" : readFile(yaml_path), yaml_path, overrides);
 }
 
 void applyOverride(Config& config, const std::string& key_equals_value) {

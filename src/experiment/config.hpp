@@ -88,6 +88,11 @@ struct Config {
 // mean"), a wrong type, an out-of-range value or an inconsistent combination.
 Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides);
 
+// Reads a config from YAML text (as loadConfig does after reading the file), then applies the
+// overrides; `source_name` stands for the file in messages ("f.yaml:3"). Throws ConfigError.
+Config parseConfig(const std::string& yaml_text, const std::string& source_name,
+                   const std::vector<std::string>& overrides);
+
 // Applies one `key=value` override to `config` and re-validates; throws ConfigError.
 void applyOverride(Config& config, const std::string& key_equals_value);
 

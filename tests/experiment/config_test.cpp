@@ -76,6 +76,19 @@ TEST(Config, EmptyFileGivesDefaults) {
   EXPECT_TRUE(loadConfig(writeTemp("nullgroup.yaml", "gait:\n  # steps: 3\n"), {}) == Config{});
 }
 
+TEST(Config, ParseTextAsLoadReadsFile) {
+  const std::string text = "gait:\n  steps: 5\n";
+  const Config from_text = parseConfig(text, "inline.yaml", {"body.sex=female"});
+  EXPECT_TRUE(from_text == loadConfig(writeTemp("text.yaml", text), {"body.sex=female"}));
+  EXPECT_EQ(from_text.gait.steps, 5);
+  EXPECT_TRUE(parseConfig("", "none", {}) == Config{});
+  // The source name stands for the file in messages.
+  expectContains(errorOf([] { parseConfig("gait:\n  steps: 1\n", "inline.yaml", {}); }),
+                 {"gait.steps", "(from inline.yaml:2)"});
+  expectContains(errorOf([] { parseConfig("[", "inline.yaml", {}); }),
+                 {"config file 'inline.yaml' is not valid YAML"});
+}
+
 TEST(Config, StaticPreset) {
   const Config c = loadConfig(kSource + "/configs/static.yaml", {});
   EXPECT_EQ(c.gait.type, "static");
