@@ -59,6 +59,8 @@ if(BUILD_TESTING)
       gtest_discover_tests(test_${room} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
     endif()
   endforeach()
+  # The config loader's fuzzer (clang++/libFuzzer, its own build in build/fuzz).
+  add_subdirectory(tests/fuzz)
 endif()
 
 find_package(benchmark QUIET)

@@ -8,7 +8,9 @@ packages=(build-essential cmake libmujoco-dev libeigen3-dev libyaml-cpp-dev libc
           # pictures: matplotlib figures, MuJoCo offscreen rendering under Xvfb, ffmpeg video
           python3-matplotlib libglfw3-dev liblodepng-dev libgl-dev libgl1-mesa-dri xvfb xauth ffmpeg
           # the report page's browser test
-          chromium)
+          chromium
+          # the config loader's fuzz test (clang++ with libFuzzer and the sanitizer runtimes)
+          clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

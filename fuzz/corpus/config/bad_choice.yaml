@@ -1,0 +1,2 @@
+control:
+  foot_moment: Free

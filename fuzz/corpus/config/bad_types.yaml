@@ -1,0 +1,4 @@
+gait:
+  steps: 8.5
+  step_length: abc
+  type: Static

@@ -1,0 +1,6 @@
+﻿gait:
+  steps: 8
+---
+body:
+  mass: 70
+...

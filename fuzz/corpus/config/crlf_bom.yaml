@@ -1,0 +1,4 @@
+gait:
+  type: static
+  steps: 8
+﻿

@@ -1,0 +1,3 @@
+gait.steps: 4
+gait:
+  steps: 5

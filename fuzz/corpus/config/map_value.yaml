@@ -1,0 +1,2 @@
+body:
+  height: {m: 1.8}

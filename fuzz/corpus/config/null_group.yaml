@@ -1,0 +1,3 @@
+gait:
+  # steps: 3
+control:

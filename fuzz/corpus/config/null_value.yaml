@@ -1,0 +1,3 @@
+gait:
+  steps:
+body: ~

@@ -1,0 +1,4 @@
+body:
+  mass: 500
+gait:
+  steps: 0

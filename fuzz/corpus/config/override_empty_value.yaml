@@ -1,0 +1,3 @@
+# overrides only
+#--set
+gait.step_length=

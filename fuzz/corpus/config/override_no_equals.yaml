@@ -1,0 +1,3 @@
+# overrides only
+#--set
+gait.steps8

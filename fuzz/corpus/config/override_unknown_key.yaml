@@ -1,0 +1,4 @@
+# overrides only
+#--set
+gait.stpes=8
+steps=8

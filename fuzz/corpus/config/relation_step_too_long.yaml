@@ -1,0 +1,4 @@
+body:
+  height: 1.0
+gait:
+  step_length: 0.32

@@ -1,0 +1,3 @@
+gait:
+  steps: 8
+  type: [static

@@ -1,0 +1,2 @@
+gait:
+  wobble: 1

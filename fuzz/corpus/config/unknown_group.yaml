@@ -1,0 +1,4 @@
+giat:
+  steps: 8
+zzz:
+  q: 1

@@ -1,0 +1,2 @@
+gait:
+  stpes: 8
