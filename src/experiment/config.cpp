@@ -155,6 +155,7 @@ const std::vector<Key>& registry() {
   using Gr = Config::Ground;
   using S = Config::Sim;
   using C = Config::Control;
+  using P = Config::Perturb;
   // clang-format off
   static const std::vector<Key> keys = {
       {"body.height", field<&Config::body, &BodyParams::height_m>(),
@@ -193,6 +194,16 @@ const std::vector<Key>& registry() {
        closed(0, 100), {}, "m", "patch extent along x"},
       {"sim.timestep", field<&Config::sim, &S::timestep>(),
        closed(1e-4, 5e-3), {}, "s", "physics and control period"},
+      {"perturb.force", field<&Config::perturb, &P::force>(),
+       closed(0, 5000), {}, "N", "push magnitude (0: no push)"},
+      {"perturb.direction", field<&Config::perturb, &P::direction>(),
+       {}, {"forward", "back", "left", "right"}, "", "push direction, W +x -x +y -y"},
+      {"perturb.time", field<&Config::perturb, &P::time>(),
+       closed(0, 1000), {}, "s", "push start, simulation time"},
+      {"perturb.duration", field<&Config::perturb, &P::duration>(),
+       openLow(0, 10), {}, "s", "push length"},
+      {"perturb.body", field<&Config::perturb, &P::body>(),
+       {}, {"pelvis", "torso", "head"}, "", "body pushed, at its COM"},
       {"control.foot_moment", field<&Config::control, &C::foot_moment>(),
        {}, choiceNames(FootMomentMode{}), "", "stance foot vertical moment"},
       {"control.foot_moment_limit", field<&Config::control, &C::foot_moment_limit>(),

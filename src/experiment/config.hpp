@@ -66,6 +66,20 @@ struct Config {
     double timestep = 0.001;
   } sim;
 
+  // perturb.* keys: one push on a body during the walk (off while force is 0).
+  struct Perturb {
+    // perturb.force: push magnitude, N (0 = no push).
+    double force = 0.0;
+    // perturb.direction: forward | back | left | right (W +x, −x, +y, −y).
+    std::string direction = "left";
+    // perturb.time: simulation time at which the push starts, s.
+    double time = 4.0;
+    // perturb.duration: how long the push lasts, s.
+    double duration = 0.1;
+    // perturb.body: pelvis | torso | head; the force acts at the body's centre of mass.
+    std::string body = "torso";
+  } perturb;
+
   // control.* keys.
   struct Control {
     // control.foot_moment: free | zero | limit.

@@ -43,7 +43,7 @@ const char* kHeader =
     "shoulder_flex_l,shoulder_flex_r,hip_flex_l,hip_flex_r,"
     "moment_z_l,moment_z_r,moment_z_pred_l,moment_z_pred_r,moment_z_free_l,moment_z_free_r,"
     "force_z_l,force_z_r,force_z_pred_l,force_z_pred_r,cop_l_x,cop_l_y,cop_r_x,cop_r_y,"
-    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,saturated,joint_limits\n";
+    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,saturated,joint_limits,push_x,push_y\n";
 
 void writeRow(std::FILE* f, const TickRecord& r) {
   const wbc::ControlResult& c = *r.control;
@@ -53,7 +53,7 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                "%.4f,%.4f,%.4f,%.4f,"
                "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,"
                "%.3f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f,%.5f,"
-               "%.6f,%.6f,%.5f,%.5f,%.5f,%d,%d\n",
+               "%.6f,%.6f,%.5f,%.5f,%.5f,%d,%d,%.1f,%.1f\n",
                r.time, supportName(r.support), r.step_index, r.p_W_com.x(), r.p_W_com.y(), r.p_W_com.z(),
                r.p_W_com_ref.x(), r.p_W_com_ref.y(), r.p_W_zmp_ref.x(), r.p_W_zmp_ref.y(), r.p_W_sole[0].x(),
                r.p_W_sole[0].y(), r.p_W_sole[0].z(), r.p_W_sole[1].x(), r.p_W_sole[1].y(), r.p_W_sole[1].z(),
@@ -64,7 +64,7 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                r.wrench_meas[1].f_W.z(), r.wrench_pred[0][2], r.wrench_pred[1][2], r.wrench_meas[0].p_W_cop.x(),
                r.wrench_meas[0].p_W_cop.y(), r.wrench_meas[1].p_W_cop.x(), r.wrench_meas[1].p_W_cop.y(), c.err_com,
                c.err_swing_pos, c.err_pelvis_ori * kRadToDeg, c.err_torso_ori * kRadToDeg,
-               c.err_head_ori * kRadToDeg, c.saturated, r.joint_limits_active);
+               c.err_head_ori * kRadToDeg, c.saturated, r.joint_limits_active, r.f_W_push.x(), r.f_W_push.y());
 }
 
 // A fresh staging directory beside `out_dir`.

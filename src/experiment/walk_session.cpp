@@ -113,6 +113,15 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   gait::GaitParams gp = gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com());
   gp.swing_zmp_gain = swingZmpGain(m, d);
   plan_ = std::make_unique<gait::GaitPlan>(gp);
+  if (config.perturb.force > 0.0) {
+    push_body_ = mj_name2id(m, mjOBJ_BODY, config.perturb.body.c_str());
+    const std::string& dir = config.perturb.direction;
+    const Eigen::Vector3d unit = dir == "forward" ? Eigen::Vector3d::UnitX()
+                                 : dir == "back" ? Eigen::Vector3d(-Eigen::Vector3d::UnitX())
+                                 : dir == "left"     ? Eigen::Vector3d::UnitY()
+                                                     : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
+    f_W_push_ = config.perturb.force * unit;
+  }
   com_start_ = robot_->p_W_com().head<2>();
   com_height_ = robot_->p_W_com().z();
   end_time_ = plan_->duration();
@@ -265,6 +274,13 @@ SessionStatus WalkSession::tick() {
   r.z_W_pelvis = d->qpos[2];
   r.control = &res;
 
+  // The push, at the body's centre of mass (MuJoCo's xfrc_applied acts there), over
+  // [perturb.time, perturb.time + perturb.duration).
+  if (push_body_ >= 0) {
+    const bool pushing = t >= config_.perturb.time && t < config_.perturb.time + config_.perturb.duration;
+    r.f_W_push = pushing ? f_W_push_ : Eigen::Vector3d::Zero();
+    Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * push_body_) = r.f_W_push;
+  }
   if (!world_->step(res.tau, reason_)) {
     status_ = SessionStatus::Failed;
     return status_;

@@ -44,6 +44,8 @@ struct TickRecord {
   std::array<sim::FootWrench, 2> wrench_meas;
   // Predicted wrench (controller, eq. 3) on each foot.
   std::array<Eigen::Matrix<double, 6, 1>, 2> wrench_pred;
+  // External push applied during the step (perturb.*), W, N; zero outside the push.
+  Eigen::Vector3d f_W_push = Eigen::Vector3d::Zero();
   // Joints pressed against a range limit during the step (unmodelled forces).
   int joint_limits_active = 0;
   // The controller's result (torques, errors, m_z).
@@ -116,6 +118,9 @@ class WalkSession {
   double com_height_ = 0.0;
   int steps_completed_ = 0;
   Eigen::Vector2d com_start_ = Eigen::Vector2d::Zero();
+  // The push (perturb.*): body it acts on (-1: none) and its force, W, N.
+  int push_body_ = -1;
+  Eigen::Vector3d f_W_push_ = Eigen::Vector3d::Zero();
   std::array<int, 2> qadr_shoulder_{}, qadr_hip_{};
   std::array<int, 2> foot_body_{};
 };

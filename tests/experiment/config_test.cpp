@@ -230,7 +230,7 @@ TEST(Config, ErrorUnknownKeyWithSuggestion) {
   const std::string far = setError({"gait.wobble=1"});
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
   expectContains(far, {"unknown key 'gait.wobble'", "gait.steps", "gait.step_length"});
-  expectContains(setError({"zzz.q=1"}), {"key groups: body gait ground sim control"});
+  expectContains(setError({"zzz.q=1"}), {"key groups: body gait ground sim perturb control"});
 }
 
 TEST(Config, ErrorWrongType) {
@@ -368,7 +368,7 @@ TEST(Config, EqualityComparesEveryKey) {
 TEST(Config, HelpListsEveryKey) {
   const std::string help = configKeysHelp();
   const std::vector<std::string> names = configKeyNames();
-  EXPECT_EQ(names.size(), 24u);
+  EXPECT_EQ(names.size(), 29u);
   EXPECT_EQ(names.front(), "body.height");
   for (const std::string& name : names)
     EXPECT_NE(help.find("  " + name + " "), std::string::npos) << name;
