@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -65,6 +66,12 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                r.wrench_meas[0].p_W_cop.y(), r.wrench_meas[1].p_W_cop.x(), r.wrench_meas[1].p_W_cop.y(), c.err_com,
                c.err_swing_pos, c.err_pelvis_ori * kRadToDeg, c.err_torso_ori * kRadToDeg,
                c.err_head_ori * kRadToDeg, c.saturated, r.joint_limits_active, r.f_W_push.x(), r.f_W_push.y());
+}
+
+// The error for a file of the run directory that could not be written (errno says why).
+std::runtime_error writeError(const std::string& file, const std::string& out_dir) {
+  return std::runtime_error("cannot write " + file + " of run directory '" + out_dir + "': " + std::strerror(errno) +
+                            "; nothing was written there (free disk space or choose another --out)");
 }
 
 // A fresh staging directory beside `out_dir`.
@@ -200,8 +207,8 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
       }
     }
     if (progress) std::fprintf(stderr, "\n");
-    if (std::fclose(csv) != 0) throw std::runtime_error("error writing timeseries.csv (disk full?)");
-    if (std::fclose(qcsv) != 0) throw std::runtime_error("error writing qpos.csv (disk full?)");
+    if (std::fclose(csv) != 0) throw writeError("timeseries.csv", out_dir);
+    if (std::fclose(qcsv) != 0) throw writeError("qpos.csv", out_dir);
 
     const mjData* d = session.world().data();
     s.status = st == SessionStatus::Finished ? "finished" : st == SessionStatus::Fell ? "fell" : "failed";
@@ -226,7 +233,8 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
     {
       std::ofstream js(staging / "summary.json");
       js << toJson(s);
-      if (!js) throw std::runtime_error("error writing summary.json (disk full?)");
+      js.flush();
+      if (!js) throw writeError("summary.json", out_dir);
     }
     publish(staging, out_dir);
   } catch (...) {

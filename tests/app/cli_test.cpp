@@ -83,6 +83,20 @@ TEST(Cli, HelpListsEveryDocumentedKey) {
   }
 }
 
+TEST(Cli, UnwritableOutNamesThePathAndLeavesNothing) {
+  // --out below a regular file: no directory can be made there, whoever runs the test.
+  const fs::path file = tempOut("file");
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fclose(f);
+  const Result r = run("walk --config " + preset("dynamic") + " --set gait.steps=2 --out " + (file / "run").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find(file.string()), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("finished"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(file));
+  fs::remove(file);
+}
+
 TEST(Cli, ModelCommandWritesAModelMujocoLoads) {
   const fs::path xml = tempOut("model").replace_extension(".xml");
   const Result r = run("model --set body.height=1.80 --set body.sex=female --out " + xml.string());
