@@ -15,6 +15,7 @@ endif()
 
 # yaml-cpp is Debian's (built with g++ against libstdc++, which clang++ uses too); not instrumented.
 find_package(yaml-cpp REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # config.cpp needs only headers of the other rooms (model/human_model.hpp for BodyParams).
 set(ARMSWING_SRC "${CMAKE_CURRENT_SOURCE_DIR}/../src")
@@ -27,4 +28,4 @@ target_include_directories(config_fuzz PRIVATE "${ARMSWING_SRC}")
 target_compile_definitions(config_fuzz PRIVATE ARMSWING_DATA_DIR="${ARMSWING_SRC}/../data")
 target_compile_options(config_fuzz PRIVATE ${FUZZ_FLAGS} -Wall -Wextra -Wno-unused-parameter)
 target_link_options(config_fuzz PRIVATE ${FUZZ_FLAGS})
-target_link_libraries(config_fuzz PRIVATE yaml-cpp)
+target_link_libraries(config_fuzz PRIVATE yaml-cpp Eigen3::Eigen)

@@ -2,6 +2,8 @@
 // YAML output and the --help table.
 #include "experiment/config.hpp"
 
+#include "gait/gait_plan.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -179,7 +181,7 @@ const std::vector<Key>& registry() {
       {"gait.swing_height", field<&Config::gait, &G::swing_height>(),
        closed(0, 0.3), {}, "m", "peak lift of the swing sole"},
       {"gait.stand_time", field<&Config::gait, &G::stand_time>(),
-       closed(0, 30), {}, "s", "standing before first step"},
+       closed(gait::GaitParams{}.preview_time, 30), {}, "s", "standing before step 1"},
       {"gait.rest_time", field<&Config::gait, &G::rest_time>(),
        closed(0, 30), {}, "s", "standing after last step"},
       {"gait.leg_extension", field<&Config::gait, &G::leg_extension>(),

@@ -40,7 +40,8 @@ struct Config {
     double double_support_ratio = 0.4;
     // gait.swing_height: peak swing-sole lift, m.
     double swing_height = 0.05;
-    // gait.stand_time: quiet standing before the first step, s.
+    // gait.stand_time: quiet standing before the first step, s (at least the ZMP preview horizon,
+    // so the COM can start from rest).
     double stand_time = 2.0;
     // gait.rest_time: quiet standing after the last step, s.
     double rest_time = 1.5;
