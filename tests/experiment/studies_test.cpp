@@ -39,15 +39,10 @@ TEST(Studies, ReproduceShowsTheTradeOffAndTheSameTracking) {
   for (const char* run : {"static_free", "static_zero", "dynamic_free", "dynamic_zero"}) {
     EXPECT_TRUE(fs::exists(out / run / "timeseries.csv")) << run;
   }
-  // Dynamic walking: every claim of the paper holds.
-  for (const auto& claim : c["dynamic"]["claims"]) EXPECT_TRUE(claim["pass"].get<bool>()) << claim.dump();
-  // Static walking: the moment is removed and the arms swing out of phase, far more than free.
-  for (const auto& claim : c["static"]["claims"]) {
-    const std::string what = claim["claim"];
-    if (what.find("m_z") != std::string::npos || what.find("corr(left, right") != std::string::npos ||
-        what.find("free/zero") != std::string::npos) {
-      EXPECT_TRUE(claim["pass"].get<bool>()) << claim.dump();
-    }
+  // Static and dynamic walking: every claim of the paper holds.
+  for (const char* gait : {"static", "dynamic"}) {
+    ASSERT_GE(c[gait]["claims"].size(), 11u) << gait;
+    for (const auto& claim : c[gait]["claims"]) EXPECT_TRUE(claim["pass"].get<bool>()) << gait << ' ' << claim.dump();
   }
   for (const char* gait : {"static", "dynamic"}) {
     EXPECT_EQ(c[gait]["free"]["status"], "finished") << gait;
