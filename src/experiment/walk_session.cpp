@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "experiment/standing_pose.hpp"
@@ -113,18 +114,25 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   gait::GaitParams gp = gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com());
   gp.swing_zmp_gain = swingZmpGain(m, d);
   plan_ = std::make_unique<gait::GaitPlan>(gp);
-  if (config.perturb.force > 0.0) {
-    push_body_ = mj_name2id(m, mjOBJ_BODY, config.perturb.body.c_str());
-    const std::string& dir = config.perturb.direction;
-    const Eigen::Vector3d unit = dir == "forward" ? Eigen::Vector3d::UnitX()
-                                 : dir == "back" ? Eigen::Vector3d(-Eigen::Vector3d::UnitX())
-                                 : dir == "left"     ? Eigen::Vector3d::UnitY()
-                                                     : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
-    f_W_push_ = config.perturb.force * unit;
-  }
   com_start_ = robot_->p_W_com().head<2>();
   com_height_ = robot_->p_W_com().z();
   end_time_ = plan_->duration();
+  if (config.perturb.force > 0.0) {
+    if (config.perturb.time >= end_time_) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg,
+                    "perturb.time: value '%g' is not during the walk, which ends at %.3f s; allowed: [0, %.3f)",
+                    config.perturb.time, end_time_, end_time_);
+      throw ConfigError(msg);
+    }
+    push_body_ = mj_name2id(m, mjOBJ_BODY, config.perturb.body.c_str());
+    const std::string& dir = config.perturb.direction;
+    const Eigen::Vector3d unit = dir == "forward" ? Eigen::Vector3d::UnitX()
+                                 : dir == "back"    ? Eigen::Vector3d(-Eigen::Vector3d::UnitX())
+                                 : dir == "left"    ? Eigen::Vector3d::UnitY()
+                                                    : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
+    f_W_push_ = config.perturb.force * unit;
+  }
 
   wbc::FrameIds ids{{soles[0], soles[1]},
                     mj_name2id(m, mjOBJ_BODY, names::kPelvis),

@@ -60,6 +60,10 @@ TEST(Cli, OutOfRangeNamesTheRange) {
   expectRejected("gait.half_period=50", {"gait.half_period", "'50'", "10"});
 }
 
+TEST(Cli, PushAfterTheWalkNamesTheWalkEnd) {
+  expectRejected("perturb.force=50 --set perturb.time=100", {"perturb.time", "'100'", "ends at 20.300 s"});
+}
+
 TEST(Cli, BadChoiceListsTheChoices) { expectRejected("gait.type=running", {"gait.type", "static", "dynamic"}); }
 
 TEST(Cli, MissingConfigFileIsBadInput) {
