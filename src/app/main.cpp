@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "app/cli_parse.hpp"
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
 #include "experiment/run_walk.hpp"
@@ -24,8 +25,7 @@ using namespace armswing;
 
 namespace {
 
-// Exit status for bad input (config or command line).
-constexpr int kExitBadInput = 2;
+using armswing::app::kExitBadInput;
 
 // `armswing walk`: one walk from a config.
 int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets, const std::string& out_dir) {
@@ -248,16 +248,7 @@ int main(int argc, char** argv) {
   view->allow_extras();
   view->set_help_flag();
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
+  if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
   try {
     if (*walk) return cmdWalk(config_path, sets, out_dir);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "app/cli_parse.hpp"
 #include "sim/mujoco_support.hpp"
 #include "viz/renderer.hpp"
 
@@ -13,8 +14,7 @@ using namespace armswing;
 
 namespace {
 
-// Exit status for bad input (command line, run directory).
-constexpr int kExitBadInput = 2;
+using armswing::app::kExitBadInput;
 
 // Seconds since `start`.
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -65,16 +65,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
+  if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
   const auto start = std::chrono::steady_clock::now();
   try {

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "app/cli_parse.hpp"
 #include "experiment/config.hpp"
 #include "sim/mujoco_support.hpp"
 #include "viz/errors.hpp"
@@ -12,8 +13,7 @@ using namespace armswing;
 
 namespace {
 
-// Exit status for bad input (command line, config).
-constexpr int kExitBadInput = 2;
+using armswing::app::kExitBadInput;
 
 // "SECONDS:KEY" → a scripted key; InputError otherwise.
 viz::ScriptedKey parsePress(const std::string& spec) {
@@ -60,16 +60,7 @@ int main(int argc, char** argv) {
              "controller predicts it; in double support the more loaded foot) and both shoulder flexion angles, "
              "against simulation time.\nExit status: 0 ok, 1 no display / OpenGL / screenshot timeout, 2 bad input.");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  }
+  if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
   try {
     if (shots.size() != at.size()) {
