@@ -1,23 +1,44 @@
 #include "robot/robot_view.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace armswing::robot {
 
+namespace {
+
+// A copy of `m` for a workspace that computes no constraints: no constraint rows, small stack.
+mjModel* leanCopy(const mjModel* m) {
+  mjModel* c = mj_copyModel(nullptr, m);
+  if (!c) throw std::runtime_error("RobotView: mj_copyModel failed");
+  c->njmax = 0;
+  c->nconmax = 0;
+  c->nstack = std::min(m->nstack, RobotView::kStackPerDof2 * m->nv * m->nv);
+  return c;
+}
+
+}  // namespace
+
 RobotView::RobotView(const mjModel* m)
-    : m_(m),
-      d_(mj_makeData(m)),
+    : m_(leanCopy(m)),
+      d_(mj_makeData(m_)),
       A_(m->nv, m->nv),
       bias_(m->nv),
       qvel_(m->nv),
       jacp_(3, m->nv),
       jacr_(3, m->nv) {
-  if (!d_) throw std::runtime_error("RobotView: mj_makeData failed");
+  if (!d_) {
+    mj_deleteModel(m_);
+    throw std::runtime_error("RobotView: mj_makeData failed");
+  }
   for (int b = 0; b < m->nbody; ++b) total_mass_ += m->body_mass[b];
   update(m->qpos0, d_->qvel);
 }
 
-RobotView::~RobotView() { mj_deleteData(d_); }
+RobotView::~RobotView() {
+  mj_deleteData(d_);
+  mj_deleteModel(m_);
+}
 
 void RobotView::update(const mjtNum* qpos, const mjtNum* qvel) {
   mju_copy(d_->qpos, qpos, m_->nq);
@@ -39,6 +60,10 @@ void RobotView::update(const mjtNum* qpos, const mjtNum* qvel) {
 void RobotView::solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
   // Column-major: each column is one contiguous n-vector, the layout mj_solveM expects.
   const int cols = static_cast<int>(Y.cols());
+  if (X.outerStride() == m_->nv && Y.outerStride() == m_->nv) {
+    mj_solveM(m_, d_, X.data(), Y.data(), cols);
+    return;
+  }
   for (int j = 0; j < cols; ++j) mj_solveM(m_, d_, X.col(j).data(), Y.col(j).data(), 1);
 }
 
@@ -59,8 +84,15 @@ void RobotView::bodyLinearJacobian(int body_id, Eigen::Ref<Eigen::MatrixXd> J_W_
 }
 
 void RobotView::comJacobian(Eigen::Ref<Eigen::MatrixXd> J_W_com) const {
-  mj_jacSubtreeCom(m_, d_, jacp_.data(), 0);
-  J_W_com = jacp_;
+  // Dof j moves the subtree of its body b rigidly with the spatial velocity cdof_j = [ω; v] about
+  // subtree_com[root(b)], so it moves the whole-body COM by m_b,sub (v + ω × (c_b,sub − c_root))/M.
+  for (int j = 0; j < m_->nv; ++j) {
+    const int b = m_->dof_bodyid[j];
+    const Eigen::Map<const Eigen::Vector3d> w(d_->cdof + 6 * j), v(d_->cdof + 6 * j + 3);
+    const Eigen::Map<const Eigen::Vector3d> c(d_->subtree_com + 3 * b);
+    const Eigen::Map<const Eigen::Vector3d> o(d_->subtree_com + 3 * m_->body_rootid[b]);
+    J_W_com.col(j) = (m_->body_subtreemass[b] / m_->body_subtreemass[0]) * (v + w.cross(c - o));
+  }
 }
 
 Eigen::Matrix<double, 6, 1> RobotView::objectBiasAcceleration(int objtype, int objid) const {
@@ -82,11 +114,13 @@ Eigen::Matrix<double, 6, 1> RobotView::bodyBiasAcceleration(int body_id) const {
 }
 
 Eigen::Vector3d RobotView::comBiasAcceleration() const {
+  // Σ_b m_b a_b (a_b: classical acceleration of body b's COM at q̈ = 0, world at −gravity) is the
+  // force part of the trees' cfrc_int, which mj_rnePostConstraint accumulated (no cfrc_ext here).
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int b = 1; b < m_->nbody; ++b) {
-    sum += m_->body_mass[b] * objectBiasAcceleration(mjOBJ_BODY, b).head<3>();
+    if (m_->body_parentid[b] == 0) sum += Eigen::Map<const Eigen::Vector3d>(d_->cfrc_int + 6 * b + 3);
   }
-  return sum / total_mass_;
+  return sum / total_mass_ + Eigen::Map<const Eigen::Vector3d>(m_->opt.gravity);
 }
 
 Eigen::Vector3d RobotView::p_W_site(int site_id) const {

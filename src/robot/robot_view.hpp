@@ -2,6 +2,9 @@
 // the bias b + g, frame/COM Jacobians and their J̇q̇ terms, and frame poses. It owns one mjData
 // used as a workspace; every buffer is sized at construction, so update() and the queries do not
 // allocate. World frame W (MuJoCo's), SI units; n = model nv.
+// The workspace computes no contacts or constraints, so it is made from a private copy of the
+// model with no constraint capacity (njmax = nconmax = 0) and a small stack: the simulator's
+// njmax = 2000 would cost a 50 MB buffer cleared at construction. Physics fields are unchanged.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -17,7 +20,7 @@ using Jac3 = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
 // Kinematics and dynamics of one model at one state.
 class RobotView {
  public:
-  // Creates the workspace for model `m` (not owned; must outlive the view).
+  // Creates the workspace for model `m` (copied; `m` need not outlive the view).
   explicit RobotView(const mjModel* m);
   ~RobotView();
   RobotView(const RobotView&) = delete;
@@ -30,8 +33,11 @@ class RobotView {
   int nv() const { return m_->nv; }
   // Number of actuated joints k (= nu; actuator i drives dof 6 + i).
   int nu() const { return m_->nu; }
-  // The model.
+  // The view's copy of the model (same physics; no constraint capacity).
   const mjModel* model() const { return m_; }
+  // Stack size of the workspace, in mjtNums: kStackPerDof2 · n², ample for the smooth dynamics
+  // and Jacobians (which use O(n · nbody)).
+  static constexpr int kStackPerDof2 = 64;
   // The workspace data after update() (kinematics, qM factorized, qfrc_bias).
   const mjData* data() const { return d_; }
 
@@ -78,7 +84,7 @@ class RobotView {
   // Point acceleration bias (q̈ = 0, gravity removed) of an object, [lin; ang], W.
   Eigen::Matrix<double, 6, 1> objectBiasAcceleration(int objtype, int objid) const;
 
-  const mjModel* m_;
+  mjModel* m_;
   mjData* d_;
   Eigen::MatrixXd A_;
   Eigen::VectorXd bias_;

@@ -4,6 +4,19 @@
 
 namespace armswing::wbc {
 
+namespace {
+
+// True if the Cholesky factor's smallest pivot (L_ii²) is at least `tol` times its largest.
+template <typename Llt>
+bool wellConditioned(const Llt& llt, double tol) {
+  if (llt.info() != Eigen::Success) return false;
+  const auto d = llt.matrixLLT().diagonal();
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  return lo * lo >= tol * hi * hi;
+}
+
+}  // namespace
+
 ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> contact_sites)
     : robot_(robot),
       sites_(std::move(contact_sites)),
@@ -14,26 +27,26 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> conta
       JcT_(n_, c_),
       AinvJcT_(n_, c_),
       JbarcT_(c_, n_),
-      Ainv_(n_, n_),
-      AinvNcT_(n_, n_),
-      Phi_(k_, k_),
-      PhiPinv_(k_, k_),
-      Ubar_(n_, k_),
       LcInv_(c_, c_),
-      eye_n_(Eigen::MatrixXd::Identity(n_, n_)),
-      tmp_kk_(k_, k_),
       JcDotQdot_(c_),
       qddDrift_(n_),
       lambdaDrift_(c_),
+      Ainv_bias_(n_),
       tmp_c_(c_),
-      inv_eval_(k_),
       llt_c_(c_),
-      eig_phi_(k_) {
+      B_(6, k_),
+      H_(k_, k_),
+      Cn_(6, k_),
+      Wn_(k_, 6),
+      tmp_6k_(6, k_),
+      llt_H_(k_),
+      tmp_k_(k_) {
   if (sites_.empty() || sites_.size() > 2) throw std::invalid_argument("ContactSpace: 1 or 2 feet");
   if (n_ != k_ + 6) throw std::invalid_argument("ContactSpace: expects a free-floating base (nv = nu + 6)");
 }
 
 bool ContactSpace::compute() {
+  const double tol = conditionTolerance();
   for (size_t i = 0; i < sites_.size(); ++i) {
     robot_.siteJacobian(sites_[i], Jc_.middleRows(6 * i, 6));
     JcDotQdot_.segment<6>(6 * i) = robot_.siteBiasAcceleration(sites_[i]);
@@ -42,41 +55,97 @@ bool ContactSpace::compute() {
   robot_.solveA(AinvJcT_, JcT_);
   LcInv_.noalias() = Jc_ * AinvJcT_;
   llt_c_.compute(LcInv_);
-  if (llt_c_.info() != Eigen::Success) return false;
+  if (!wellConditioned(llt_c_, tol)) return false;
   JbarcT_ = AinvJcT_.transpose();
   llt_c_.solveInPlace(JbarcT_);
 
-  robot_.solveA(Ainv_, eye_n_);
-  AinvNcT_ = Ainv_;
-  AinvNcT_.noalias() -= AinvJcT_ * JbarcT_;
-  Phi_ = AinvNcT_.bottomRightCorner(k_, k_);
+  // Drift: λ₀ = Λ_c (J_c A⁻¹(b+g) − J̇_c q̇), q̈₀ = A⁻¹(J_cᵀλ₀ − (b+g)).
+  robot_.solveA(Ainv_bias_, robot_.bias());
+  lambdaDrift_ = -JcDotQdot_;
+  lambdaDrift_.noalias() += Jc_ * Ainv_bias_;
+  llt_c_.solveInPlace(lambdaDrift_);
+  qddDrift_ = -Ainv_bias_;
+  qddDrift_.noalias() += AinvJcT_ * lambdaDrift_;
 
-  // Φ is symmetric PSD: full rank in single support, rank k − 6 in double support.
-  eig_phi_.compute(Phi_);
-  if (eig_phi_.info() != Eigen::Success) return false;
-  const auto& evals = eig_phi_.eigenvalues();
-  const double threshold = conditionTolerance() * evals.maxCoeff();
-  phi_rank_ = 0;
-  for (int i = 0; i < k_; ++i) {
-    const bool keep = evals[i] > threshold;
-    inv_eval_[i] = keep ? 1.0 / evals[i] : 0.0;
-    phi_rank_ += keep ? 1 : 0;
+  // T = [B; I] with B = −J_c1,base⁻¹ J_c1,act.
+  lu_base_.compute(Jc_.topLeftCorner<6, 6>());
+  if (!(lu_base_.rcond() >= tol)) return false;
+  B_ = lu_base_.solve(Jc_.topRightCorner(6, k_));
+  B_ *= -1.0;
+
+  // H = TᵀAT = A_aa + Bᵀ G + Gᵀ B with G = A_ba + ½ A_bb B (lower triangle only).
+  const Eigen::MatrixXd& A = robot_.A();
+  tmp_6k_ = A.topRightCorner(6, k_);
+  tmp_6k_.noalias() += 0.5 * A.topLeftCorner<6, 6>() * B_;
+  H_.triangularView<Eigen::Lower>() = A.bottomRightCorner(k_, k_);
+  H_.triangularView<Eigen::Lower>() += B_.transpose() * tmp_6k_;
+  H_.triangularView<Eigen::Lower>() += tmp_6k_.transpose() * B_;
+  llt_H_.compute(H_);
+  if (!wellConditioned(llt_H_, tol)) return false;
+  phi_rank_ = k_;
+
+  if (c_ == 12) {
+    // Second foot: C = J_c2 T and W = L⁻¹Cᵀ, orthonormalized by their 6×6 Gram factors:
+    // Cn = L_C⁻¹ C with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ.
+    Cn_ = Jc_.bottomRightCorner(6, k_);
+    Cn_.noalias() += Jc_.block<6, 6>(6, 0) * B_;
+    Wn_ = Cn_.transpose();
+    llt_H_.matrixL().solveInPlace(Wn_);
+    Matrix6d M;
+    M.noalias() = Cn_ * Cn_.transpose();
+    const Eigen::LLT<Matrix6d> llt_C(M);
+    if (!wellConditioned(llt_C, tol)) return false;
+    llt_C.matrixL().solveInPlace(Cn_);
+    M.noalias() = Wn_.transpose() * Wn_;
+    const Eigen::LLT<Matrix6d> llt_W(M);
+    if (llt_W.info() != Eigen::Success) return false;
+    llt_W.matrixU().solveInPlace<Eigen::OnTheRight>(Wn_);
+    phi_rank_ = k_ - 6;
   }
-  const int expected_rank = k_ - (c_ - 6);
-  if (phi_rank_ != expected_rank) return false;
-  tmp_kk_.noalias() = eig_phi_.eigenvectors() * inv_eval_.asDiagonal();
-  PhiPinv_.noalias() = tmp_kk_ * eig_phi_.eigenvectors().transpose();
-
-  Ubar_.noalias() = AinvNcT_.rightCols(k_) * PhiPinv_;
-
-  // Drift terms: q̈₀ = −A⁻¹N_cᵀ(b+g) − A⁻¹J_cᵀ Λ_c J̇_c q̇ and λ₀ = J̄_cᵀ(b+g) − Λ_c J̇_c q̇.
-  tmp_c_ = JcDotQdot_;
-  llt_c_.solveInPlace(tmp_c_);
-  qddDrift_.noalias() = -AinvNcT_ * robot_.bias();
-  qddDrift_.noalias() -= AinvJcT_ * tmp_c_;
-  lambdaDrift_.noalias() = JbarcT_ * robot_.bias();
-  lambdaDrift_ -= tmp_c_;
   return true;
+}
+
+void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const {
+  JT = J.rightCols(k_);
+  JT.noalias() += J.leftCols<6>() * B_;
+}
+
+void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const {
+  q.head<6>().noalias() = B_ * qa;
+  q.tail(k_) = qa;
+}
+
+void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {
+  if (c_ == 6) return;
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    const Eigen::Matrix<double, 6, 1> t = Cn_ * x.col(j);
+    x.col(j).noalias() -= Cn_.transpose() * t;
+  }
+}
+
+void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
+  if (c_ == 6) return;
+  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+    const Eigen::Matrix<double, 6, 1> t = Wn_.transpose() * X.col(j);
+    X.col(j).noalias() -= Wn_ * t;
+  }
+}
+
+void ContactSpace::applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const {
+  llt_H_.matrixL().solveInPlace(X);
+  applyPi(X);
+}
+
+void ContactSpace::applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const {
+  applyPi(X);
+  llt_H_.matrixU().solveInPlace(X);
+}
+
+void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {
+  tmp_k_ = x;
+  project(tmp_k_);
+  out.noalias() = H_.selfadjointView<Eigen::Lower>() * tmp_k_;
+  project(out);
 }
 
 }  // namespace armswing::wbc

@@ -1,11 +1,12 @@
 // The contact space of paper §3.1 / controller-math.md §1 for one fixed set of feet in contact:
-// J_c, Λ_c, J̄_c, the constrained drift, Φ = S A⁻¹ N_cᵀ Sᵀ and its (pseudo-)inverse.
-// Sized once for its contact count; compute() does not allocate. n = nv, k = nu.
+// J_c, Λ_c, J̄_c, the constrained drift, and Φ = S A⁻¹ N_cᵀ Sᵀ with its (pseudo-)inverse, kept
+// as factored operators in reduced coordinates (below) instead of dense matrices.
+// Sized once for its contact count; compute() and the operators do not allocate. n = nv, k = nu.
 #pragma once
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <vector>
 
 #include "robot/robot_view.hpp"
@@ -13,12 +14,24 @@
 namespace armswing::wbc {
 
 // Contact-space quantities for one contact set (one or two feet, 6 rows each).
+//
+// Reduced coordinates: the first foot's 6 constraints fix the floating base given the actuated
+// velocities, q̇ = T q̇_a with T = [B; I] (n×k), B = −J_c1,base⁻¹ J_c1,act (6×k). Then
+//   H = Tᵀ A T (k×k, SPD, = L Lᵀ)            actuated inertia with the first foot fixed,
+//   C = J_c2 T (6×k, double support only)    the second foot's constraint on q̈_a,
+//   P = I − C⁺C (k×k)                        projector onto the q̇_a that keep both feet fixed,
+//   Φ = L⁻ᵀ Π L⁻¹, Π = I − W (WᵀW)⁻¹ Wᵀ, W = L⁻¹Cᵀ   (single support: Π = I, Φ = H⁻¹),
+//   Φ⁺ = P H P,  Ū = A⁻¹N_cᵀSᵀΦ⁺ = T P,  A⁻¹N_cᵀSᵀ = T Φ.
+// Why: with Z = T Q, Q (k×(k−6)) an orthonormal basis of null C (Q = I in single support), Z spans
+// null J_c, so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ and, as S Z = Q, Φ = Q (QᵀHQ)⁻¹ Qᵀ, the H-constrained
+// inverse of H on null C (= L⁻ᵀΠL⁻¹), whose pseudo-inverse is Q QᵀHQ Qᵀ = P H P. The dense
+// definitions are checked against these in tests/wbc/contact_space_test.cpp.
 class ContactSpace {
  public:
   // `contact_sites`: the sole site of each foot in contact (1 or 2); rows are [lin; ang] per site.
   ContactSpace(const robot::RobotView& robot, std::vector<int> contact_sites);
 
-  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹ or Φ is
+  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, H or C Cᵀ is
   // numerically singular beyond the documented tolerance (see conditionTolerance()).
   bool compute();
 
@@ -35,32 +48,49 @@ class ContactSpace {
   const Eigen::MatrixXd& AinvJcT() const { return AinvJcT_; }
   // J̄_cᵀ = Λ_c J_c A⁻¹, c×n.
   const Eigen::MatrixXd& JbarcT() const { return JbarcT_; }
-  // A⁻¹ N_cᵀ, n×n (symmetric).
-  const Eigen::MatrixXd& AinvNcT() const { return AinvNcT_; }
-  // Φ = S A⁻¹ N_cᵀ Sᵀ, k×k.
-  const Eigen::MatrixXd& Phi() const { return Phi_; }
-  // Φ⁺ (inverse in single support, pseudo-inverse in double support), k×k.
-  const Eigen::MatrixXd& PhiPinv() const { return PhiPinv_; }
-  // Ū = A⁻¹ N_cᵀ Sᵀ Φ⁺, n×k.
-  const Eigen::MatrixXd& Ubar() const { return Ubar_; }
-  // Constrained drift q̈₀ = −A⁻¹N_cᵀ(b+g) − J̄_c J̇_c q̇: the acceleration at τ = 0, n.
+  // Constrained drift q̈₀ = −A⁻¹N_cᵀ(b+g) − J̄_c J̇_c q̇ = A⁻¹(J_cᵀλ₀ − b − g): q̈ at τ = 0, n.
   const Eigen::VectorXd& qddDrift() const { return qddDrift_; }
   // Predicted contact wrench at τ = 0: λ₀ = J̄_cᵀ(b+g) − Λ_c J̇_c q̇, c.
   const Eigen::VectorXd& lambdaDrift() const { return lambdaDrift_; }
-  // Rank of Φ found by the last compute().
+  // Rank of Φ found by the last compute(): k in single support, k − 6 in double support.
   int phiRank() const { return phi_rank_; }
-  // Eigenvalues of Φ below this fraction of the largest count as zero (double support).
+  // Cholesky pivots (of Λ_c⁻¹, H, and C Cᵀ) below this fraction of the largest pivot of the same
+  // matrix count as zero; compute() then fails. Pivots bound the eigenvalues from inside, so this
+  // rejects at least every matrix with a condition number above 1/conditionTolerance().
   static constexpr double conditionTolerance() { return 1e-9; }
 
+  // JT = J T (rows×k): a Jacobian J (rows×n) in actuated coordinates, first foot fixed.
+  // J Ū = (J T) P.
+  void reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const;
+  // q̇ = T q̇_a: an actuated vector (k) lifted to all n coordinates.
+  void lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const;
+  // x ← P x for each column of x (k×cols); identity in single support.
+  void project(Eigen::Ref<Eigen::MatrixXd> x) const;
+  // X ← R X with R = Π L⁻¹ (k×k), a square root of Φ: Φ = Rᵀ R, so Yᵀ Φ Y = (RY)ᵀ(RY).
+  void applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const;
+  // X ← Rᵀ X = L⁻ᵀ Π X; after applyPhiRoot, X holds Φ times the original X.
+  void applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const;
+  // out = Φ⁺ x = P H P x (k); x and out must not alias.
+  void applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
+
  private:
+  // X ← Π X (k×cols).
+  void applyPi(Eigen::Ref<Eigen::MatrixXd> X) const;
+
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
   const robot::RobotView& robot_;
   std::vector<int> sites_;
   int n_, k_, c_;
-  Eigen::MatrixXd Jc_, JcT_, AinvJcT_, JbarcT_, Ainv_, AinvNcT_, Phi_, PhiPinv_, Ubar_, LcInv_;
-  Eigen::MatrixXd eye_n_, tmp_kk_;
-  Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, tmp_c_, inv_eval_;
+  Eigen::MatrixXd Jc_, JcT_, AinvJcT_, JbarcT_, LcInv_;
+  Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, Ainv_bias_, tmp_c_;
   Eigen::LLT<Eigen::MatrixXd> llt_c_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_phi_;
+  // Reduced coordinates: B (6×k), H (k×k, lower triangle filled); double support: Cn (6×k) and
+  // Wn (k×6) with orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and
+  // Π = I − Wn Wnᵀ.
+  Eigen::MatrixXd B_, H_, Cn_, Wn_, tmp_6k_;
+  Eigen::PartialPivLU<Matrix6d> lu_base_;
+  Eigen::LLT<Eigen::MatrixXd> llt_H_;
+  mutable Eigen::VectorXd tmp_k_;
   int phi_rank_ = 0;
 };
 

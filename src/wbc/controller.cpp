@@ -17,19 +17,20 @@ struct ModeWorkspace {
         J(m, robot.nv()),
         Jdqd(m),
         xdd_ref(m),
-        Jstar(m, robot.nu()),
-        JstarPhi(m, robot.nu()),
-        JbarStarT(m, robot.nu()),
+        JT(m, robot.nu()),
+        RJstarT(robot.nu(), m),
+        PhiJstarT(robot.nu(), m),
         LstarInv(m, m),
         llt_task(m),
         F(m),
-        NstarT(robot.nu(), robot.nu()),
+        tmp_m(m),
         tau_task(robot.nu()),
         tau_null(robot.nu()),
         tau_post(robot.nu()),
         qdd_post(robot.nu()),
         Gbar(robot.nu()),
         G(robot.nu()),
+        tmp_k(robot.nu()),
         lambda(cs.rows()),
         Jsite(6, robot.nv()),
         x_err(m) {}
@@ -39,16 +40,35 @@ struct ModeWorkspace {
   int m;
   Eigen::MatrixXd J;
   Eigen::VectorXd Jdqd, xdd_ref;
-  Eigen::MatrixXd Jstar, JstarPhi, JbarStarT, LstarInv;
+  // J T (m×k; J* = J T P), R J*ᵀ (k×m, Φ = RᵀR), Φ J*ᵀ (k×m), Λ*⁻¹ (m×m, lower triangle).
+  Eigen::MatrixXd JT, RJstarT, PhiJstarT, LstarInv;
   Eigen::LLT<Eigen::MatrixXd> llt_task;
-  Eigen::VectorXd F;
-  Eigen::MatrixXd NstarT;
+  Eigen::VectorXd F, tmp_m;
   Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
   Eigen::VectorXd Gbar, G;  // Ḡ (k) and G (k, a row stored as a column)
+  Eigen::VectorXd tmp_k;    // scratch k
   Eigen::VectorXd lambda;
   Eigen::Matrix<double, 12, 6> Z;  // internal-force basis (double support)
   Eigen::MatrixXd Jsite;    // scratch 6×n
   Eigen::VectorXd x_err;    // task position errors (m or rad per row)
+
+  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k); x and out must not alias.
+  void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+    tmp_m.noalias() = PhiJstarT.transpose() * x;
+    llt_task.solveInPlace(tmp_m);
+    out.noalias() = JT.transpose() * tmp_m;
+    cs.project(out);
+    out = x - out;
+  }
+  // out = N* x = x − Φ J*ᵀ Λ* (J* x) (k); x and out must not alias.
+  void applyNstar(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+    out = x;
+    cs.project(out);
+    tmp_m.noalias() = JT * out;
+    llt_task.solveInPlace(tmp_m);
+    out = x;
+    out.noalias() -= PhiJstarT * tmp_m;
+  }
 };
 
 namespace {
@@ -104,17 +124,30 @@ const Eigen::VectorXd& WholeBodyController::taskBiasAcceleration(Support s) cons
 const Eigen::VectorXd& WholeBodyController::taskAccelerationRef(Support s) const {
   return modes_[static_cast<int>(s)]->xdd_ref;
 }
-const Eigen::MatrixXd& WholeBodyController::taskJacobianStar(Support s) const {
-  return modes_[static_cast<int>(s)]->Jstar;
+Eigen::MatrixXd WholeBodyController::taskJacobianStar(Support s) const {
+  const ModeWorkspace& w = *modes_[static_cast<int>(s)];
+  Eigen::MatrixXd JstarT = w.JT.transpose();
+  w.cs.project(JstarT);  // P is symmetric: J*ᵀ = P (J T)ᵀ
+  return JstarT.transpose();
 }
-const Eigen::MatrixXd& WholeBodyController::taskNullSpaceT(Support s) const {
-  return modes_[static_cast<int>(s)]->NstarT;
+Eigen::MatrixXd WholeBodyController::taskNullSpaceT(Support s) const {
+  const ModeWorkspace& w = *modes_[static_cast<int>(s)];
+  Eigen::MatrixXd LJbar = w.PhiJstarT.transpose();  // J* Φ
+  w.llt_task.solveInPlace(LJbar);                   // J̄*ᵀ = Λ* J* Φ
+  Eigen::MatrixXd JstarTJbar = w.JT.transpose() * LJbar;
+  w.cs.project(JstarTJbar);
+  return Eigen::MatrixXd::Identity(k_, k_) - JstarTJbar;
 }
 
 void WholeBodyController::predictAcceleration(Support s, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const {
-  const ContactSpace& cs = modes_[static_cast<int>(s)]->cs;
-  qdd = cs.qddDrift();
-  qdd.noalias() += cs.AinvNcT().rightCols(k_) * tau;
+  // q̈ = q̈₀ + A⁻¹N_cᵀSᵀτ = q̈₀ + T Φ τ.
+  ModeWorkspace& w = *modes_[static_cast<int>(s)];
+  w.tmp_k = tau;
+  w.cs.applyPhiRoot(w.tmp_k);
+  w.cs.applyPhiRootT(w.tmp_k);
+  qdd.resize(n_);
+  w.cs.lift(w.tmp_k, qdd);
+  qdd += w.cs.qddDrift();
 }
 
 void WholeBodyController::buildTasks(ModeWorkspace& w, const TaskReference& ref) {
@@ -225,25 +258,27 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   }
   buildTasks(w, ref);
 
-  // Tasks (eqs. 5-10): J* = J Ū, Λ*⁻¹ = J* Φ J*ᵀ, c_x = J̇q̇ + J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
-  w.Jstar.noalias() = w.J * cs.Ubar();
-  w.JstarPhi.noalias() = w.Jstar * cs.Phi();
-  w.LstarInv.noalias() = w.JstarPhi * w.Jstar.transpose();
+  // Tasks (eqs. 5-10): J* = J Ū = J T P, Λ*⁻¹ = J* Φ J*ᵀ = (R J*ᵀ)ᵀ(R J*ᵀ) (Φ P = Φ, so R (J T)ᵀ
+  // serves), c_x = J̇q̇ + J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
+  cs.reduce(w.J, w.JT);
+  w.RJstarT = w.JT.transpose();
+  cs.applyPhiRoot(w.RJstarT);
+  w.LstarInv.setZero();
+  w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(w.RJstarT.transpose());
   w.llt_task.compute(w.LstarInv);
   if (w.llt_task.info() != Eigen::Success) {
     result_.status = ControlStatus::SingularTask;
     return result_;
   }
+  w.PhiJstarT = w.RJstarT;
+  cs.applyPhiRootT(w.PhiJstarT);
   w.F = w.xdd_ref - w.Jdqd;
   w.F.noalias() -= w.J * cs.qddDrift();
   w.llt_task.solveInPlace(w.F);
-  w.tau_task.noalias() = w.Jstar.transpose() * w.F;
+  w.tau_task.noalias() = w.JT.transpose() * w.F;
+  cs.project(w.tau_task);
 
-  // Task null space N*ᵀ = I − J*ᵀ J̄*ᵀ with J̄*ᵀ = Λ* J* Φ (eq. 12).
-  w.JbarStarT = w.JstarPhi;
-  w.llt_task.solveInPlace(w.JbarStarT);
-  w.NstarT.setIdentity();
-  w.NstarT.noalias() -= w.Jstar.transpose() * w.JbarStarT;
+  // Task null space N*ᵀ = I − J*ᵀ J̄*ᵀ with J̄*ᵀ = Λ* J* Φ (eq. 12), applied without forming it.
 
   // Posture (controller-math.md §4): τ_post = Φ⁺(q̈_post − c_s) on the actuated joints.
   {
@@ -261,7 +296,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
       if (into_hi > 0) w.qdd_post[i] -= kLimitStiffness * into_hi + (qd_act[i] > 0 ? kLimitDamping * qd_act[i] : 0.0);
     }
     w.qdd_post -= cs.qddDrift().tail(k_);
-    w.tau_post.noalias() = cs.PhiPinv() * w.qdd_post;
+    cs.applyPhiPinv(w.qdd_post, w.tau_post);
   }
 
   // Stance-foot vertical moment (eqs. 13-17), single support only.
@@ -269,10 +304,11 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   if (ref.support != Support::Double && moment_policy_.limited) {
     const int row = 5;  // world-z moment of the single stance foot
     const auto g = cs.JbarcT().row(row).tail(k_);
-    w.G.noalias() = w.NstarT.transpose() * g.transpose();  // G = g N*ᵀ, stored as a column
+    w.tmp_k = g.transpose();
+    w.applyNstar(w.tmp_k, w.G);  // G = g N*ᵀ, stored as a column
     // Ḡ = Φ⁻¹Gᵀ/(GΦ⁻¹Gᵀ): the dynamically consistent inverse of a torque→force map (the same
     // relation as J*ᵀ to J̄*ᵀ = Λ*J*Φ), i.e. the torque of least acceleration energy giving m̃.
-    w.tau_null.noalias() = cs.PhiPinv() * w.G;              // Φ⁻¹ Gᵀ
+    cs.applyPhiPinv(w.G, w.tau_null);  // Φ⁻¹ Gᵀ
     const double GPhiG = w.G.dot(w.tau_null);
     const double m_z_task = cs.lambdaDrift()[row] - g.dot(w.tau_task);
     const double m_z_free = m_z_task - w.G.dot(w.tau_post);
@@ -289,8 +325,8 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   } else {
     w.tau_null = w.tau_post;
   }
-  result_.tau = w.tau_task;
-  result_.tau.noalias() += w.NstarT * w.tau_null;
+  w.applyNstarT(w.tau_null, w.tmp_k);
+  result_.tau = w.tau_task + w.tmp_k;
 
   if (ref.support == Support::Double) distributeLoad(w, ref);
 

@@ -110,10 +110,12 @@ class WholeBodyController {
   const Eigen::MatrixXd& taskJacobian(Support s) const;
   const Eigen::VectorXd& taskBiasAcceleration(Support s) const;
   const Eigen::VectorXd& taskAccelerationRef(Support s) const;
-  // J* (m×k) and N*ᵀ (k×k) of the last tick in mode s.
-  const Eigen::MatrixXd& taskJacobianStar(Support s) const;
-  const Eigen::MatrixXd& taskNullSpaceT(Support s) const;
+  // J* (m×k) and N*ᵀ (k×k) of the last tick in mode s, formed on request (the tick applies them
+  // as factors and does not form them). Allocates; for tests and diagnostics.
+  Eigen::MatrixXd taskJacobianStar(Support s) const;
+  Eigen::MatrixXd taskNullSpaceT(Support s) const;
   // Predicted q̈ (n) for a torque τ (k) in mode s, from the last tick's contact space (eq. 2).
+  // Allocation-free when qdd already has size n.
   void predictAcceleration(Support s, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const;
 
  private:

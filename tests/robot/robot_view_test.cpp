@@ -127,6 +127,37 @@ TEST(RobotView, ComJacobianAndBiasMatchFiniteDifferences) {
   EXPECT_LT((jdqd - (vb - va) / (2 * h)).norm(), 1e-5 * (1 + jdqd.norm()));
 }
 
+// The COM Jacobian (from cdof) and J̇q̇ (from cfrc_int) equal MuJoCo's per-body sums.
+TEST(RobotView, ComJacobianAndBiasEqualPerBodySums) {
+  HumanFixture f;
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  view.update(f.data->qpos, f.data->qvel);
+  mjData* d = mj_makeData(m);
+  mju_copy(d->qpos, f.data->qpos, m->nq);
+  mju_copy(d->qvel, f.data->qvel, m->nv);
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  mj_comVel(m, d);
+  mju_zero(d->qacc, m->nv);
+  mj_rnePostConstraint(m, d);
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> Jref(3, m->nv);
+  mj_jacSubtreeCom(m, d, Jref.data(), 0);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (int b = 1; b < m->nbody; ++b) {
+    mjtNum acc[6];
+    mj_objectAcceleration(m, d, mjOBJ_BODY, b, acc, 0);
+    sum += m->body_mass[b] * (Eigen::Map<const Eigen::Vector3d>(acc + 3) + Eigen::Map<const Eigen::Vector3d>(m->opt.gravity));
+    mass += m->body_mass[b];
+  }
+  mj_deleteData(d);
+  Eigen::MatrixXd J(3, m->nv);
+  view.comJacobian(J);
+  EXPECT_LT((J - Jref).norm(), 1e-12 * Jref.norm());
+  EXPECT_LT((view.comBiasAcceleration() - sum / mass).norm(), 1e-12 * (1 + sum.norm() / mass));
+}
+
 TEST(RobotView, BodyBiasAccelerationMatchesFiniteDifference) {
   HumanFixture f;
   const mjModel* m = f.model.get();

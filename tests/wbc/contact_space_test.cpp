@@ -1,0 +1,88 @@
+// The contact space's factored operators equal the dense definitions of controller-math.md §2
+// (Φ = S A⁻¹N_cᵀSᵀ, its pseudo-inverse by eigen-decomposition, Ū = A⁻¹N_cᵀSᵀΦ⁺), in double and
+// single support, on the full human.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "../support/human_fixture.hpp"
+#include "model/human_model.hpp"
+#include "robot/robot_view.hpp"
+#include "wbc/contact_space.hpp"
+
+namespace armswing {
+namespace {
+
+using test::HumanFixture;
+
+class ContactSpaceOperators : public ::testing::TestWithParam<int> {};
+
+TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
+  HumanFixture f;
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  view.update(f.data->qpos, f.data->qvel);
+  const int sole_l = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteL);
+  const int sole_r = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteR);
+  const int feet = GetParam();
+  wbc::ContactSpace cs(view, feet == 2 ? std::vector<int>{sole_l, sole_r} : std::vector<int>{sole_r});
+  ASSERT_TRUE(cs.compute());
+  const int n = view.nv(), k = view.nu();
+
+  // Dense reference.
+  const Eigen::MatrixXd Ainv = view.A().inverse();
+  const Eigen::MatrixXd& Jc = cs.Jc();
+  const Eigen::MatrixXd Lc = (Jc * Ainv * Jc.transpose()).inverse();
+  const Eigen::MatrixXd AinvNcT = Ainv - Ainv * Jc.transpose() * Lc * Jc * Ainv;
+  const Eigen::MatrixXd Phi = AinvNcT.bottomRightCorner(k, k);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Phi);
+  const Eigen::VectorXd ev = eig.eigenvalues();
+  Eigen::VectorXd inv_ev(k);
+  int rank = 0;
+  for (int i = 0; i < k; ++i) {
+    const bool keep = ev[i] > 1e-9 * ev.maxCoeff();
+    inv_ev[i] = keep ? 1.0 / ev[i] : 0.0;
+    rank += keep;
+  }
+  const Eigen::MatrixXd PhiPinv = eig.eigenvectors() * inv_ev.asDiagonal() * eig.eigenvectors().transpose();
+  const Eigen::MatrixXd Ubar = AinvNcT.rightCols(k) * PhiPinv;
+  EXPECT_EQ(rank, cs.phiRank());
+
+  // The operators, applied to the columns of I.
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(k, k);
+  Eigen::MatrixXd phi = I;
+  cs.applyPhiRoot(phi);
+  cs.applyPhiRootT(phi);
+  Eigen::MatrixXd phi_pinv(k, k), ubar(n, k), t_phi(n, k);
+  for (int j = 0; j < k; ++j) {
+    Eigen::VectorXd col(k);
+    cs.applyPhiPinv(I.col(j), col);
+    phi_pinv.col(j) = col;
+    Eigen::VectorXd e = I.col(j);
+    cs.project(e);
+    Eigen::VectorXd q(n);
+    cs.lift(e, q);
+    ubar.col(j) = q;
+    cs.lift(phi.col(j), q);
+    t_phi.col(j) = q;
+  }
+  EXPECT_LT((phi - Phi).norm(), 1e-9 * Phi.norm());
+  EXPECT_LT((phi_pinv - PhiPinv).norm(), 1e-9 * PhiPinv.norm());
+  EXPECT_LT((ubar - Ubar).norm(), 1e-9 * Ubar.norm());
+  EXPECT_LT((t_phi - AinvNcT.rightCols(k)).norm(), 1e-9 * AinvNcT.norm());
+
+  // J Ū = (J T) P for a Jacobian (here a random one).
+  std::srand(3);
+  const Eigen::MatrixXd J = Eigen::MatrixXd::Random(5, n);
+  Eigen::MatrixXd JT(5, k);
+  cs.reduce(J, JT);
+  Eigen::MatrixXd JstarT = JT.transpose();
+  cs.project(JstarT);
+  EXPECT_LT((JstarT.transpose() - J * Ubar).norm(), 1e-9 * (J * Ubar).norm());
+}
+
+INSTANTIATE_TEST_SUITE_P(Feet, ContactSpaceOperators, ::testing::Values(2, 1),
+                         [](const auto& info) { return std::string(info.param == 2 ? "Double" : "Single"); });
+
+}  // namespace
+}  // namespace armswing
