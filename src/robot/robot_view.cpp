@@ -67,6 +67,15 @@ void RobotView::solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eig
   for (int j = 0; j < cols; ++j) mj_solveM(m_, d_, X.col(j).data(), Y.col(j).data(), 1);
 }
 
+void RobotView::solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
+  const int cols = static_cast<int>(Y.cols());
+  if (X.outerStride() == m_->nv && Y.outerStride() == m_->nv) {
+    mj_solveM2(m_, d_, X.data(), Y.data(), cols);
+    return;
+  }
+  for (int j = 0; j < cols; ++j) mj_solveM2(m_, d_, X.col(j).data(), Y.col(j).data(), 1);
+}
+
 void RobotView::siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const {
   mj_jacSite(m_, d_, jacp_.data(), jacr_.data(), site_id);
   J_W_site.topRows<3>() = jacp_;

@@ -50,6 +50,9 @@ class RobotView {
 
   // X = A⁻¹ Y for an n×c column-major Y, using MuJoCo's sparse LDLᵀ factor. Allocation-free.
   void solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
+  // Half of that solve: X = D^(-1/2) L⁻ᵀ Y with A = Lᵀ D L (MuJoCo's factor), so that
+  // X₁ᵀ X₂ = Y₁ᵀ A⁻¹ Y₂ at half the cost of a solve. n×c, column-major. Allocation-free.
+  void solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
 
   // Linear (rows 0-2) and angular (rows 3-5) Jacobian of a site, W, 6×n.
   void siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const;

@@ -25,15 +25,16 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> conta
       c_(6 * static_cast<int>(sites_.size())),
       Jc_(c_, n_),
       JcT_(n_, c_),
-      AinvJcT_(n_, c_),
-      JbarcT_(c_, n_),
+      X_(n_, c_),
       LcInv_(c_, c_),
       JcDotQdot_(c_),
       qddDrift_(n_),
       lambdaDrift_(c_),
-      Ainv_bias_(n_),
-      tmp_c_(c_),
+      xb_(n_),
       llt_c_(c_),
+      tmp_n_(n_),
+      tmp_n2_(n_),
+      tmp_c_(c_),
       B_(6, k_),
       H_(k_, k_),
       Cn_(6, k_),
@@ -52,20 +53,20 @@ bool ContactSpace::compute() {
     JcDotQdot_.segment<6>(6 * i) = robot_.siteBiasAcceleration(sites_[i]);
   }
   JcT_ = Jc_.transpose();
-  robot_.solveA(AinvJcT_, JcT_);
-  LcInv_.noalias() = Jc_ * AinvJcT_;
+  robot_.solveAHalf(X_, JcT_);
+  LcInv_.setZero();
+  LcInv_.selfadjointView<Eigen::Lower>().rankUpdate(X_.transpose());
   llt_c_.compute(LcInv_);
   if (!wellConditioned(llt_c_, tol)) return false;
-  JbarcT_ = AinvJcT_.transpose();
-  llt_c_.solveInPlace(JbarcT_);
 
   // Drift: λ₀ = Λ_c (J_c A⁻¹(b+g) − J̇_c q̇), q̈₀ = A⁻¹(J_cᵀλ₀ − (b+g)).
-  robot_.solveA(Ainv_bias_, robot_.bias());
+  robot_.solveAHalf(xb_, robot_.bias());
   lambdaDrift_ = -JcDotQdot_;
-  lambdaDrift_.noalias() += Jc_ * Ainv_bias_;
+  lambdaDrift_.noalias() += X_.transpose() * xb_;
   llt_c_.solveInPlace(lambdaDrift_);
-  qddDrift_ = -Ainv_bias_;
-  qddDrift_.noalias() += AinvJcT_ * lambdaDrift_;
+  tmp_n_ = -robot_.bias();
+  tmp_n_.noalias() += JcT_ * lambdaDrift_;
+  robot_.solveA(qddDrift_, tmp_n_);
 
   // T = [B; I] with B = −J_c1,base⁻¹ J_c1,act.
   lu_base_.compute(Jc_.topLeftCorner<6, 6>());
@@ -103,6 +104,33 @@ bool ContactSpace::compute() {
     phi_rank_ = k_ - 6;
   }
   return true;
+}
+
+Eigen::MatrixXd ContactSpace::JbarcT() const {
+  Eigen::MatrixXd AinvJcT(n_, c_);
+  robot_.solveA(AinvJcT, JcT_);
+  Eigen::MatrixXd out = AinvJcT.transpose();
+  llt_c_.solveInPlace(out);
+  return out;
+}
+
+void ContactSpace::wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> lambda) const {
+  tmp_n_.head<6>().setZero();
+  tmp_n_.tail(k_) = tau;
+  robot_.solveAHalf(tmp_n2_, tmp_n_);
+  tmp_c_.noalias() = X_.transpose() * tmp_n2_;
+  llt_c_.solveInPlace(tmp_c_);
+  lambda = lambdaDrift_ - tmp_c_;
+}
+
+void ContactSpace::wrenchRow(int row, Eigen::Ref<Eigen::VectorXd> g) const {
+  // Row `row` of Λ_c J_c A⁻¹ Sᵀ = (A⁻¹ J_cᵀ Λ_c e_row)ᵀ on the actuated coordinates.
+  tmp_c_.setZero();
+  tmp_c_[row] = 1.0;
+  llt_c_.solveInPlace(tmp_c_);
+  tmp_n_.noalias() = JcT_ * tmp_c_;
+  robot_.solveA(tmp_n2_, tmp_n_);
+  g = tmp_n2_.tail(k_);
 }
 
 void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const {

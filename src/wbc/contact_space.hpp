@@ -44,10 +44,12 @@ class ContactSpace {
   const Eigen::MatrixXd& Jc() const { return Jc_; }
   // J̇_c q̇, c.
   const Eigen::VectorXd& JcDotQdot() const { return JcDotQdot_; }
-  // A⁻¹ J_cᵀ, n×c.
-  const Eigen::MatrixXd& AinvJcT() const { return AinvJcT_; }
-  // J̄_cᵀ = Λ_c J_c A⁻¹, c×n.
-  const Eigen::MatrixXd& JbarcT() const { return JbarcT_; }
+  // J̄_cᵀ = Λ_c J_c A⁻¹, c×n, formed on request (allocates; for tests and diagnostics).
+  Eigen::MatrixXd JbarcT() const;
+  // λ = λ₀ − J̄_cᵀ Sᵀ τ: the predicted contact wrench (c) for joint torques τ (k), eq. 3.
+  void wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> lambda) const;
+  // g = row `row` of J̄_cᵀ Sᵀ (k), so that λ_row = λ₀,row − g·τ.
+  void wrenchRow(int row, Eigen::Ref<Eigen::VectorXd> g) const;
   // Constrained drift q̈₀ = −A⁻¹N_cᵀ(b+g) − J̄_c J̇_c q̇ = A⁻¹(J_cᵀλ₀ − b − g): q̈ at τ = 0, n.
   const Eigen::VectorXd& qddDrift() const { return qddDrift_; }
   // Predicted contact wrench at τ = 0: λ₀ = J̄_cᵀ(b+g) − Λ_c J̇_c q̇, c.
@@ -81,9 +83,11 @@ class ContactSpace {
   const robot::RobotView& robot_;
   std::vector<int> sites_;
   int n_, k_, c_;
-  Eigen::MatrixXd Jc_, JcT_, AinvJcT_, JbarcT_, LcInv_;
-  Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, Ainv_bias_, tmp_c_;
+  // J_c (c×n), J_cᵀ and X = D^(-1/2) L⁻ᵀ J_cᵀ (n×c; Λ_c⁻¹ = XᵀX), Λ_c⁻¹ (c×c, lower).
+  Eigen::MatrixXd Jc_, JcT_, X_, LcInv_;
+  Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, xb_;
   Eigen::LLT<Eigen::MatrixXd> llt_c_;
+  mutable Eigen::VectorXd tmp_n_, tmp_n2_, tmp_c_;
   // Reduced coordinates: B (6×k), H (k×k, lower triangle filled); double support: Cn (6×k) and
   // Wn (k×6) with orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and
   // Π = I − Wn Wnᵀ.

@@ -19,7 +19,6 @@ struct ModeWorkspace {
         xdd_ref(m),
         JT(m, robot.nu()),
         RJstarT(robot.nu(), m),
-        PhiJstarT(robot.nu(), m),
         LstarInv(m, m),
         llt_task(m),
         F(m),
@@ -27,9 +26,11 @@ struct ModeWorkspace {
         tau_task(robot.nu()),
         tau_null(robot.nu()),
         tau_post(robot.nu()),
+        tau_proj(robot.nu()),
         qdd_post(robot.nu()),
         Gbar(robot.nu()),
         G(robot.nu()),
+        g(robot.nu()),
         tmp_k(robot.nu()),
         lambda(cs.rows()),
         Jsite(6, robot.nv()),
@@ -40,34 +41,39 @@ struct ModeWorkspace {
   int m;
   Eigen::MatrixXd J;
   Eigen::VectorXd Jdqd, xdd_ref;
-  // J T (m×k; J* = J T P), R J*ᵀ (k×m, Φ = RᵀR), Φ J*ᵀ (k×m), Λ*⁻¹ (m×m, lower triangle).
-  Eigen::MatrixXd JT, RJstarT, PhiJstarT, LstarInv;
+  // J T (m×k; J* = J T P), R (J T)ᵀ (k×m, Φ = RᵀR), Λ*⁻¹ (m×m, lower triangle).
+  Eigen::MatrixXd JT, RJstarT, LstarInv;
   Eigen::LLT<Eigen::MatrixXd> llt_task;
   Eigen::VectorXd F, tmp_m;
   Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
+  Eigen::VectorXd tau_proj;  // N*ᵀ τ_null (k)
   Eigen::VectorXd Gbar, G;  // Ḡ (k) and G (k, a row stored as a column)
+  Eigen::VectorXd g;        // stance-foot m_z row of J̄_cᵀSᵀ (k)
   Eigen::VectorXd tmp_k;    // scratch k
   Eigen::VectorXd lambda;
   Eigen::Matrix<double, 12, 6> Z;  // internal-force basis (double support)
   Eigen::MatrixXd Jsite;    // scratch 6×n
   Eigen::VectorXd x_err;    // task position errors (m or rad per row)
 
-  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k); x and out must not alias.
+  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (R (J T)ᵀ)ᵀ (R x); x, out, tmp_k distinct.
   void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
-    tmp_m.noalias() = PhiJstarT.transpose() * x;
+    tmp_k = x;
+    cs.applyPhiRoot(tmp_k);
+    tmp_m.noalias() = RJstarT.transpose() * tmp_k;
     llt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
     cs.project(out);
     out = x - out;
   }
-  // out = N* x = x − Φ J*ᵀ Λ* (J* x) (k); x and out must not alias.
+  // out = N* x = x − Φ J*ᵀ Λ* (J* x) (k), with Φ J*ᵀ = Rᵀ (R (J T)ᵀ); x, out, tmp_k distinct.
   void applyNstar(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
     out = x;
     cs.project(out);
     tmp_m.noalias() = JT * out;
     llt_task.solveInPlace(tmp_m);
-    out = x;
-    out.noalias() -= PhiJstarT * tmp_m;
+    tmp_k.noalias() = RJstarT * tmp_m;
+    cs.applyPhiRootT(tmp_k);
+    out = x - tmp_k;
   }
 };
 
@@ -131,10 +137,13 @@ Eigen::MatrixXd WholeBodyController::taskJacobianStar(Support s) const {
   return JstarT.transpose();
 }
 Eigen::MatrixXd WholeBodyController::taskNullSpaceT(Support s) const {
+  // N*ᵀ = I − P (J T)ᵀ Λ* (R (J T)ᵀ)ᵀ R.
   const ModeWorkspace& w = *modes_[static_cast<int>(s)];
-  Eigen::MatrixXd LJbar = w.PhiJstarT.transpose();  // J* Φ
-  w.llt_task.solveInPlace(LJbar);                   // J̄*ᵀ = Λ* J* Φ
-  Eigen::MatrixXd JstarTJbar = w.JT.transpose() * LJbar;
+  Eigen::MatrixXd R = Eigen::MatrixXd::Identity(k_, k_);
+  w.cs.applyPhiRoot(R);
+  Eigen::MatrixXd JbarStarT = w.RJstarT.transpose() * R;  // J* Φ
+  w.llt_task.solveInPlace(JbarStarT);                     // J̄*ᵀ = Λ* J* Φ
+  Eigen::MatrixXd JstarTJbar = w.JT.transpose() * JbarStarT;
   w.cs.project(JstarTJbar);
   return Eigen::MatrixXd::Identity(k_, k_) - JstarTJbar;
 }
@@ -227,8 +236,7 @@ void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& 
   w.Z.block<3, 3>(9, 0) = -skew(d_LR);
   w.Z.block<3, 3>(9, 3) = -Eigen::Matrix3d::Identity();
 
-  w.lambda = cs.lambdaDrift();
-  w.lambda.noalias() -= cs.JbarcT().rightCols(k_) * result_.tau;
+  cs.wrench(result_.tau, w.lambda);
   const Eigen::Vector3d f_net = w.lambda.segment<3>(0) + w.lambda.segment<3>(6);
   const double share = std::clamp(ref.load_share_left, 0.0, 1.0);
   Eigen::Matrix<double, 12, 1> residual = w.lambda;  // λ − λ_des
@@ -270,8 +278,6 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
     result_.status = ControlStatus::SingularTask;
     return result_;
   }
-  w.PhiJstarT = w.RJstarT;
-  cs.applyPhiRootT(w.PhiJstarT);
   w.F = w.xdd_ref - w.Jdqd;
   w.F.noalias() -= w.J * cs.qddDrift();
   w.llt_task.solveInPlace(w.F);
@@ -303,14 +309,13 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   result_.m_z_task = 0.0;
   if (ref.support != Support::Double && moment_policy_.limited) {
     const int row = 5;  // world-z moment of the single stance foot
-    const auto g = cs.JbarcT().row(row).tail(k_);
-    w.tmp_k = g.transpose();
-    w.applyNstar(w.tmp_k, w.G);  // G = g N*ᵀ, stored as a column
+    cs.wrenchRow(row, w.g);
+    w.applyNstar(w.g, w.G);  // G = g N*ᵀ, stored as a column
     // Ḡ = Φ⁻¹Gᵀ/(GΦ⁻¹Gᵀ): the dynamically consistent inverse of a torque→force map (the same
     // relation as J*ᵀ to J̄*ᵀ = Λ*J*Φ), i.e. the torque of least acceleration energy giving m̃.
     cs.applyPhiPinv(w.G, w.tau_null);  // Φ⁻¹ Gᵀ
     const double GPhiG = w.G.dot(w.tau_null);
-    const double m_z_task = cs.lambdaDrift()[row] - g.dot(w.tau_task);
+    const double m_z_task = cs.lambdaDrift()[row] - w.g.dot(w.tau_task);
     const double m_z_free = m_z_task - w.G.dot(w.tau_post);
     const double m_d = std::clamp(m_z_free, -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
     result_.m_z_task = m_z_task;
@@ -325,8 +330,8 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   } else {
     w.tau_null = w.tau_post;
   }
-  w.applyNstarT(w.tau_null, w.tmp_k);
-  result_.tau = w.tau_task + w.tmp_k;
+  w.applyNstarT(w.tau_null, w.tau_proj);
+  result_.tau = w.tau_task + w.tau_proj;
 
   if (ref.support == Support::Double) distributeLoad(w, ref);
 
@@ -345,8 +350,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   }
 
   // Predicted contact wrench for the torque actually applied (eq. 3).
-  w.lambda = cs.lambdaDrift();
-  w.lambda.noalias() -= cs.JbarcT().rightCols(k_) * result_.tau;
+  cs.wrench(result_.tau, w.lambda);
   for (auto& wr : result_.wrench_pred) wr.setZero();
   if (ref.support == Support::Double) {
     result_.wrench_pred[0] = w.lambda.segment<6>(0);
