@@ -35,15 +35,27 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> conta
       tmp_n_(n_),
       tmp_n2_(n_),
       tmp_c_(c_),
-      B_(6, k_),
       H_(k_, k_),
       Cn_(6, k_),
       Wn_(k_, 6),
-      tmp_6k_(6, k_),
       llt_H_(k_),
       tmp_k_(k_) {
   if (sites_.empty() || sites_.size() > 2) throw std::invalid_argument("ContactSpace: 1 or 2 feet");
   if (n_ != k_ + 6) throw std::invalid_argument("ContactSpace: expects a free-floating base (nv = nu + 6)");
+  // The first foot's leg: the dofs of the bodies from its site up to the base (mj_jac leaves every
+  // other column of its Jacobian exactly zero).
+  const mjModel* m = robot.model();
+  for (int b = m->site_bodyid[sites_[0]]; b > 0; b = m->body_parentid[b]) {
+    for (int j = 0; j < m->body_dofnum[b]; ++j) {
+      if (m->body_dofadr[b] + j >= 6) leg_.push_back(m->body_dofadr[b] + j - 6);
+    }
+  }
+  const int s = static_cast<int>(leg_.size());
+  B_.resize(6, s);
+  Jleg_.resize(6, s);
+  AbbB_.resize(6, s);
+  AabB_.resize(k_, s);
+  BtAbbB_.resize(s, s);
 }
 
 bool ContactSpace::compute() {
@@ -68,19 +80,25 @@ bool ContactSpace::compute() {
   tmp_n_.noalias() += JcT_ * lambdaDrift_;
   robot_.solveA(qddDrift_, tmp_n_);
 
-  // T = [B; I] with B = −J_c1,base⁻¹ J_c1,act.
+  // T = [B; I] with B = −J_c1,base⁻¹ J_c1,act, on the leg columns.
+  const int s = static_cast<int>(leg_.size());
   lu_base_.compute(Jc_.topLeftCorner<6, 6>());
   if (!(lu_base_.rcond() >= tol)) return false;
-  B_ = lu_base_.solve(Jc_.topRightCorner(6, k_));
+  for (int a = 0; a < s; ++a) Jleg_.col(a) = Jc_.col(6 + leg_[a]).head<6>();
+  B_ = lu_base_.solve(Jleg_);
   B_ *= -1.0;
 
-  // H = TᵀAT = A_aa + Bᵀ G + Gᵀ B with G = A_ba + ½ A_bb B (lower triangle only).
+  // H = TᵀAT = A_aa + A_ab B + Bᵀ A_ba + Bᵀ A_bb B: A_aa changed on the leg rows and columns only.
   const Eigen::MatrixXd& A = robot_.A();
-  tmp_6k_ = A.topRightCorner(6, k_);
-  tmp_6k_.noalias() += 0.5 * A.topLeftCorner<6, 6>() * B_;
-  H_.triangularView<Eigen::Lower>() = A.bottomRightCorner(k_, k_);
-  H_.triangularView<Eigen::Lower>() += B_.transpose() * tmp_6k_;
-  H_.triangularView<Eigen::Lower>() += tmp_6k_.transpose() * B_;
+  H_ = A.bottomRightCorner(k_, k_);
+  AabB_.noalias() = A.bottomLeftCorner(k_, 6) * B_;
+  AbbB_.noalias() = A.topLeftCorner<6, 6>() * B_;
+  BtAbbB_.noalias() = B_.transpose() * AbbB_;
+  for (int a = 0; a < s; ++a) {
+    H_.col(leg_[a]) += AabB_.col(a);
+    H_.row(leg_[a]) += AabB_.col(a).transpose();
+    for (int b = 0; b < s; ++b) H_(leg_[a], leg_[b]) += BtAbbB_(a, b);
+  }
   llt_H_.compute(H_);
   if (!wellConditioned(llt_H_, tol)) return false;
   phi_rank_ = k_;
@@ -88,8 +106,7 @@ bool ContactSpace::compute() {
   if (c_ == 12) {
     // Second foot: C = J_c2 T and W = L⁻¹Cᵀ, orthonormalized by their 6×6 Gram factors:
     // Cn = L_C⁻¹ C with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ.
-    Cn_ = Jc_.bottomRightCorner(6, k_);
-    Cn_.noalias() += Jc_.block<6, 6>(6, 0) * B_;
+    reduce(Jc_.bottomRows<6>(), Cn_);
     Wn_ = Cn_.transpose();
     llt_H_.matrixL().solveInPlace(Wn_);
     Matrix6d M;
@@ -135,11 +152,12 @@ void ContactSpace::wrenchRow(int row, Eigen::Ref<Eigen::VectorXd> g) const {
 
 void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const {
   JT = J.rightCols(k_);
-  JT.noalias() += J.leftCols<6>() * B_;
+  for (size_t a = 0; a < leg_.size(); ++a) JT.col(leg_[a]).noalias() += J.leftCols<6>() * B_.col(a);
 }
 
 void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const {
-  q.head<6>().noalias() = B_ * qa;
+  q.head<6>().setZero();
+  for (size_t a = 0; a < leg_.size(); ++a) q.head<6>() += B_.col(a) * qa[leg_[a]];
   q.tail(k_) = qa;
 }
 
@@ -172,7 +190,7 @@ void ContactSpace::applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const {
 void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {
   tmp_k_ = x;
   project(tmp_k_);
-  out.noalias() = H_.selfadjointView<Eigen::Lower>() * tmp_k_;
+  out.noalias() = H_ * tmp_k_;
   project(out);
 }
 

@@ -16,7 +16,9 @@ namespace armswing::wbc {
 // Contact-space quantities for one contact set (one or two feet, 6 rows each).
 //
 // Reduced coordinates: the first foot's 6 constraints fix the floating base given the actuated
-// velocities, q̇ = T q̇_a with T = [B; I] (n×k), B = −J_c1,base⁻¹ J_c1,act (6×k). Then
+// velocities, q̇ = T q̇_a with T = [B; I] (n×k), B = −J_c1,base⁻¹ J_c1,act (6×k). B is zero
+// outside the s columns of the first foot's leg (the joints between it and the base; s = 6 here),
+// and is stored and applied as those columns only. Then
 //   H = Tᵀ A T (k×k, SPD, = L Lᵀ)            actuated inertia with the first foot fixed,
 //   C = J_c2 T (6×k, double support only)    the second foot's constraint on q̈_a,
 //   P = I − C⁺C (k×k)                        projector onto the q̇_a that keep both feet fixed,
@@ -88,10 +90,12 @@ class ContactSpace {
   Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, xb_;
   Eigen::LLT<Eigen::MatrixXd> llt_c_;
   mutable Eigen::VectorXd tmp_n_, tmp_n2_, tmp_c_;
-  // Reduced coordinates: B (6×k), H (k×k, lower triangle filled); double support: Cn (6×k) and
+  // Actuated indices of the first foot's leg joints (the nonzero columns of J_c1,act), s.
+  std::vector<int> leg_;
+  // Reduced coordinates: B on the leg columns (6×s), H (k×k); double support: Cn (6×k) and
   // Wn (k×6) with orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and
-  // Π = I − Wn Wnᵀ.
-  Eigen::MatrixXd B_, H_, Cn_, Wn_, tmp_6k_;
+  // Π = I − Wn Wnᵀ. Scratch: J_c1 on the leg columns and A_bb B (6×s), A_ab B (k×s), BᵀA_bbB (s×s).
+  Eigen::MatrixXd B_, H_, Cn_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
   Eigen::LLT<Eigen::MatrixXd> llt_H_;
   mutable Eigen::VectorXd tmp_k_;
