@@ -33,8 +33,8 @@ class ContactSpace {
   // `contact_sites`: the sole site of each foot in contact (1 or 2); rows are [lin; ang] per site.
   ContactSpace(const robot::RobotView& robot, std::vector<int> contact_sites);
 
-  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, H or C Cᵀ is
-  // numerically singular beyond the documented tolerance (see conditionTolerance()).
+  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, J_c1,base, H or
+  // C Cᵀ is numerically singular beyond the documented tolerance (see conditionTolerance()).
   bool compute();
 
   // Rows c = 6 × feet.
@@ -59,8 +59,9 @@ class ContactSpace {
   // Rank of Φ found by the last compute(): k in single support, k − 6 in double support.
   int phiRank() const { return phi_rank_; }
   // Cholesky pivots (of Λ_c⁻¹, H, and C Cᵀ) below this fraction of the largest pivot of the same
-  // matrix count as zero; compute() then fails. Pivots bound the eigenvalues from inside, so this
-  // rejects at least every matrix with a condition number above 1/conditionTolerance().
+  // matrix count as zero, as does an LU reciprocal-condition estimate of J_c1,base below it;
+  // compute() then fails. Pivots lie inside the eigenvalue range, so a failure means a condition
+  // number above 1/conditionTolerance() (not every such matrix is caught).
   static constexpr double conditionTolerance() { return 1e-9; }
 
   // JT = J T (rows×k): a Jacobian J (rows×n) in actuated coordinates, first foot fixed.
