@@ -57,23 +57,28 @@ void RobotView::update(const mjtNum* qpos, const mjtNum* qvel) {
   qvel_ = Eigen::Map<const Eigen::VectorXd>(d_->qvel, m_->nv);
 }
 
-void RobotView::solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
-  // Column-major: each column is one contiguous n-vector, the layout mj_solveM expects.
+namespace {
+
+// Applies a solve with MuJoCo's factor of A (mj_solveM: A⁻¹ Y; mj_solveM2: D^(-1/2) L⁻ᵀ Y)
+// to every column of Y; column-major columns are contiguous n-vectors, the layout MuJoCo expects.
+void solveColumns(void (*solve)(const mjModel*, mjData*, mjtNum*, const mjtNum*, int), const mjModel* m, mjData* d,
+                  Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) {
   const int cols = static_cast<int>(Y.cols());
-  if (X.outerStride() == m_->nv && Y.outerStride() == m_->nv) {
-    mj_solveM(m_, d_, X.data(), Y.data(), cols);
+  if (X.outerStride() == m->nv && Y.outerStride() == m->nv) {
+    solve(m, d, X.data(), Y.data(), cols);
     return;
   }
-  for (int j = 0; j < cols; ++j) mj_solveM(m_, d_, X.col(j).data(), Y.col(j).data(), 1);
+  for (int j = 0; j < cols; ++j) solve(m, d, X.col(j).data(), Y.col(j).data(), 1);
+}
+
+}  // namespace
+
+void RobotView::solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
+  solveColumns(mj_solveM, m_, d_, X, Y);
 }
 
 void RobotView::solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
-  const int cols = static_cast<int>(Y.cols());
-  if (X.outerStride() == m_->nv && Y.outerStride() == m_->nv) {
-    mj_solveM2(m_, d_, X.data(), Y.data(), cols);
-    return;
-  }
-  for (int j = 0; j < cols; ++j) mj_solveM2(m_, d_, X.col(j).data(), Y.col(j).data(), 1);
+  solveColumns(mj_solveM2, m_, d_, X, Y);
 }
 
 void RobotView::siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const {

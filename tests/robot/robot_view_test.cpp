@@ -52,9 +52,8 @@ TEST(RobotView, InertiaEqualsInverseDynamicsColumns) {
   const mjModel* m = f.model.get();
   robot::RobotView view(m);
   view.update(f.data->qpos, f.data->qvel);
-  mjData* d = mj_makeData(m);
-  mju_copy(d->qpos, f.data->qpos, m->nq);
-  mju_copy(d->qvel, f.data->qvel, m->nv);
+  const sim::DataPtr state{mj_copyData(nullptr, m, f.data.get())};
+  mjData* d = state.get();
   mj_forward(m, d);
   std::vector<double> qacc(m->nv, 0.0), tau0(m->nv), tau(m->nv);
   mju_copy(d->qacc, qacc.data(), m->nv);
@@ -67,7 +66,6 @@ TEST(RobotView, InertiaEqualsInverseDynamicsColumns) {
     for (int i = 0; i < m->nv; ++i) EXPECT_NEAR(tau[i] - tau0[i], view.A()(i, j), 1e-9) << i << "," << j;
   }
   EXPECT_TRUE(view.A().isApprox(view.A().transpose(), 1e-12));
-  mj_deleteData(d);
 }
 
 TEST(RobotView, SiteJacobianMatchesFiniteDifferences) {
@@ -133,9 +131,8 @@ TEST(RobotView, ComJacobianAndBiasEqualPerBodySums) {
   const mjModel* m = f.model.get();
   robot::RobotView view(m);
   view.update(f.data->qpos, f.data->qvel);
-  mjData* d = mj_makeData(m);
-  mju_copy(d->qpos, f.data->qpos, m->nq);
-  mju_copy(d->qvel, f.data->qvel, m->nv);
+  const sim::DataPtr state{mj_copyData(nullptr, m, f.data.get())};
+  mjData* d = state.get();
   mj_kinematics(m, d);
   mj_comPos(m, d);
   mj_comVel(m, d);
@@ -151,7 +148,6 @@ TEST(RobotView, ComJacobianAndBiasEqualPerBodySums) {
     sum += m->body_mass[b] * (Eigen::Map<const Eigen::Vector3d>(acc + 3) + Eigen::Map<const Eigen::Vector3d>(m->opt.gravity));
     mass += m->body_mass[b];
   }
-  mj_deleteData(d);
   Eigen::MatrixXd J(3, m->nv);
   view.comJacobian(J);
   EXPECT_LT((J - Jref).norm(), 1e-12 * Jref.norm());
