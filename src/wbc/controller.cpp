@@ -137,15 +137,17 @@ Eigen::MatrixXd WholeBodyController::taskJacobianStar(Support s) const {
   return JstarT.transpose();
 }
 Eigen::MatrixXd WholeBodyController::taskNullSpaceT(Support s) const {
-  // N*ᵀ = I − P (J T)ᵀ Λ* (R (J T)ᵀ)ᵀ R.
-  const ModeWorkspace& w = *modes_[static_cast<int>(s)];
-  Eigen::MatrixXd R = Eigen::MatrixXd::Identity(k_, k_);
-  w.cs.applyPhiRoot(R);
-  Eigen::MatrixXd JbarStarT = w.RJstarT.transpose() * R;  // J* Φ
-  w.llt_task.solveInPlace(JbarStarT);                     // J̄*ᵀ = Λ* J* Φ
-  Eigen::MatrixXd JstarTJbar = w.JT.transpose() * JbarStarT;
-  w.cs.project(JstarTJbar);
-  return Eigen::MatrixXd::Identity(k_, k_) - JstarTJbar;
+  // Column by column through the tick's own N*ᵀ application, so tests check what the tick uses.
+  ModeWorkspace& w = *modes_[static_cast<int>(s)];
+  Eigen::MatrixXd NstarT(k_, k_);
+  Eigen::VectorXd e = Eigen::VectorXd::Zero(k_), column(k_);
+  for (int j = 0; j < k_; ++j) {
+    e[j] = 1.0;
+    w.applyNstarT(e, column);
+    NstarT.col(j) = column;
+    e[j] = 0.0;
+  }
+  return NstarT;
 }
 
 void WholeBodyController::predictAcceleration(Support s, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const {
@@ -284,8 +286,6 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   w.tau_task.noalias() = w.JT.transpose() * w.F;
   cs.project(w.tau_task);
 
-  // Task null space N*ᵀ = I − J*ᵀ J̄*ᵀ with J̄*ᵀ = Λ* J* Φ (eq. 12), applied without forming it.
-
   // Posture (controller-math.md §4): τ_post = Φ⁺(q̈_post − c_s) on the actuated joints.
   {
     const mjtNum* qpos = robot_.data()->qpos;
@@ -330,6 +330,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   } else {
     w.tau_null = w.tau_post;
   }
+  // Task null space N*ᵀ = I − J*ᵀ J̄*ᵀ with J̄*ᵀ = Λ* J* Φ (eq. 12), applied without forming it.
   w.applyNstarT(w.tau_null, w.tau_proj);
   result_.tau = w.tau_task + w.tau_proj;
 
