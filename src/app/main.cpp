@@ -28,11 +28,13 @@ namespace {
 using armswing::app::kExitBadInput;
 
 // `armswing walk`: one walk from a config.
-int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets, const std::string& out_dir) {
+int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets, const std::string& out_dir,
+            bool force) {
   const experiment::Config config = experiment::loadConfig(config_path, sets);
   const bool tty = ::isatty(STDERR_FILENO);
-  const experiment::RunSummary s = experiment::runWalk(config, out_dir, tty);
+  const experiment::RunSummary s = experiment::runWalk(config, out_dir, tty, force);
   std::printf("%s: %s%s%s\n", out_dir.c_str(), s.status.c_str(), s.reason.empty() ? "" : " — ", s.reason.c_str());
+  if (s.status == "infeasible") return 1;
   std::printf("  steps %d/%d, distance %.3f m (planned %.3f m), sim %.2f s in %.2f s wall\n", s.steps_completed,
               s.steps_planned, s.distance, s.planned_distance, s.sim_time, s.wall_time);
   std::printf("  RMS error: COM %.2f mm, swing foot %.2f mm, pelvis %.3f°, chest %.3f°, head %.3f°\n",
@@ -147,10 +149,20 @@ int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int 
     }
   }
   std::printf("claims:\n%s", experiment::claimsTable(c).c_str());
-  if (!report) return 0;
-  std::printf("writing %s/report.html (figures, snapshots, videos)\n", out_dir.c_str());
-  std::fflush(stdout);
-  return cmdReport(out_dir, true);
+  const int failed = experiment::failedClaims(c);
+  int status = 0;
+  if (failed > 0) {
+    std::fprintf(stderr, "armswing: reproduce FAILED: %d claim%s failed (see the FAIL lines above and %s/comparison.json)\n",
+                 failed, failed == 1 ? "" : "s", out_dir.c_str());
+    status = 1;
+  }
+  if (report) {
+    std::printf("writing %s/report.html (figures, snapshots, videos)\n", out_dir.c_str());
+    std::fflush(stdout);
+    const int report_status = cmdReport(out_dir, true);
+    if (status == 0) status = report_status;
+  }
+  return status;
 }
 
 // Splits "key=v1,v2,..." into the key and its values.
@@ -177,15 +189,29 @@ int cmdSweep(const std::string& config_path, const std::vector<std::string>& set
       experiment::sweep(config_path, sets, key, values, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
   std::printf("%s/sweep.csv, sweep.json\n", out_dir.c_str());
   std::printf("  %-28s %-9s %10s %10s %12s %12s\n", key.c_str(), "status", "range L°", "range R°", "RMS |m_z|", "yaw slip°");
+  // A measure of the table, or "—" where it has none (no valid steady state).
+  const auto cell = [](const nlohmann::json& r, const char* k, const char* format) {
+    char text[32] = "—";
+    if (r.contains(k) && r[k].is_number()) std::snprintf(text, sizeof text, format, r[k].get<double>());
+    return std::string(text);
+  };
+  int not_finished = 0;
   for (const auto& r : table) {
-    if (r["status"] == "error") {
-      std::printf("  %-28s error\n", r[key].get<std::string>().c_str());
+    const std::string status = r["status"].get<std::string>();
+    if (status != "finished") ++not_finished;
+    if (status == "error") {
+      std::printf("  %-28s error (see %s/logs/)\n", r[key].get<std::string>().c_str(), out_dir.c_str());
       continue;
     }
-    std::printf("  %-28s %-9s %10.1f %10.1f %12.3f %12.3f\n", r[key].get<std::string>().c_str(),
-                r["status"].get<std::string>().c_str(), r["shoulder_range_left_deg"].get<double>(),
-                r["shoulder_range_right_deg"].get<double>(), r["stance_moment_z_rms_Nm"].get<double>(),
-                r["yaw_slip_max_deg"].get<double>());
+    std::printf("  %-28s %-9s %10s %10s %12s %12s\n", r[key].get<std::string>().c_str(),
+                (status == "finished" ? status : "** " + status).c_str(), cell(r, "shoulder_range_left_deg", "%.1f").c_str(),
+                cell(r, "shoulder_range_right_deg", "%.1f").c_str(), cell(r, "stance_moment_z_rms_Nm", "%.3f").c_str(),
+                cell(r, "yaw_slip_max_deg", "%.3f").c_str());
+  }
+  // A point that falls is data: the sweep itself succeeded.
+  if (not_finished > 0) {
+    std::printf("  %d of %zu points did not finish (marked **); their steady-state measures are empty\n", not_finished,
+                table.size());
   }
   return 0;
 }
@@ -208,6 +234,10 @@ int main(int argc, char** argv) {
   walk->add_option("--set", sets, "Override a config key: key=value (repeatable)");
   walk->add_option("--out", out_dir, "Run directory to write (timeseries.csv, summary.json, config.yaml)")
       ->capture_default_str();
+  bool force = false;
+  walk->add_flag("--force", force,
+                 "Walk a plan whose dry-run centre of pressure leaves the feet (without it such a plan is not walked: "
+                 "exit 1, status 'infeasible')");
   walk->footer(keys_help);
 
   CLI::App* mdl = app.add_subcommand("model", "Write the human model as MJCF (loads in mujoco-simulate)");
@@ -217,7 +247,8 @@ int main(int argc, char** argv) {
   std::string reproduce_out = "runs/reproduce", config_dir = ARMSWING_CONFIG_DIR;
   int jobs = 0;
   CLI::App* rep = app.add_subcommand("reproduce", "The paper's four walks (static, dynamic × foot moment free, zero) "
-                                                  "and its claims: comparison.json");
+                                                  "and its claims: comparison.json. Exits 1 if any claim fails or any "
+                                                  "walk does not finish");
   rep->add_option("--out", reproduce_out, "Output directory")->capture_default_str();
   rep->add_option("--configs", config_dir, "Folder holding static.yaml and dynamic.yaml")->capture_default_str();
   rep->add_option("--jobs", jobs, "Walks at once (default: the machine's cores)");
@@ -232,7 +263,9 @@ int main(int argc, char** argv) {
   rpt->add_flag("--no-video", report_no_video, "Leave the videos out (faster)");
 
   std::string sweep_out = "runs/sweep", vary;
-  CLI::App* swp = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value");
+  CLI::App* swp = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value. A point "
+                                              "that falls or fails is data: it is marked in the table (status, empty "
+                                              "steady-state measures) and the sweep still exits 0");
   swp->add_option("--config", config_path, "YAML config file")->check(CLI::ExistingFile);
   swp->add_option("--vary", vary, "key=v1,v2,... e.g. control.foot_moment_limit=0,2,5,10")->required();
   swp->add_option("--set", sets, "Override a config key for every point: key=value (repeatable)");
@@ -251,7 +284,7 @@ int main(int argc, char** argv) {
   if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
   try {
-    if (*walk) return cmdWalk(config_path, sets, out_dir);
+    if (*walk) return cmdWalk(config_path, sets, out_dir, force);
     if (*mdl) return cmdModel(sets, model_out);
     if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs, !no_report);
     if (*rpt) return cmdReport(report_dir, !report_no_video);

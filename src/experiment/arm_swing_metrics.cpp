@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace armswing::experiment {
 
@@ -32,6 +33,13 @@ double range(const std::vector<double>& v) {
   return *hi - *lo;
 }
 
+// Median of a non-empty series.
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 // Angle difference wrapped to (−π, π].
 double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 
@@ -40,6 +48,7 @@ double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
 ArmSwingAccumulator::ArmSwingAccumulator(int steps, long sample_every)
     : first_step_(3), last_step_(steps - 2), sample_every_(std::max(1L, sample_every)) {
   for (auto* v : {&shoulder_l_, &shoulder_r_, &hip_l_, &hip_r_}) v->reserve(20000);
+  sample_step_.reserve(20000);
 }
 
 void ArmSwingAccumulator::add(const TickRecord& r) {
@@ -55,6 +64,9 @@ void ArmSwingAccumulator::add(const TickRecord& r) {
     yaw_slip_total_ += slip;
   }
   last_support_ = r.support;
+  last_time_ = r.time;
+  last_step_seen_ = r.step_index;
+  if (r.step_index > last_step_) passed_steady_state_ = true;
 
   const bool steady = r.step_index >= first_step_ && r.step_index <= last_step_;
   if (!steady) return;
@@ -70,20 +82,52 @@ void ArmSwingAccumulator::add(const TickRecord& r) {
     shoulder_r_.push_back(r.shoulder_flex[1] * kRadToDeg);
     hip_l_.push_back(r.hip_flex[0] * kRadToDeg);
     hip_r_.push_back(r.hip_flex[1] * kRadToDeg);
+    sample_step_.push_back(r.step_index);
   }
 }
 
-ArmSwingMetrics ArmSwingAccumulator::result() const {
+ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
   ArmSwingMetrics m;
   m.samples = static_cast<int>(shoulder_l_.size());
-  m.shoulder_range_l = range(shoulder_l_);
-  m.shoulder_range_r = range(shoulder_r_);
-  m.corr_shoulders = correlation(shoulder_l_, shoulder_r_);
-  m.corr_shoulder_l_hip_r = correlation(shoulder_l_, hip_r_);
-  m.corr_shoulder_r_hip_l = correlation(shoulder_r_, hip_l_);
-  m.moment_z_rms = mz_count_ ? std::sqrt(mz_sum2_ / mz_count_) : 0.0;
-  m.moment_z_pred_rms = mz_count_ ? std::sqrt(mz_pred_sum2_ / mz_count_) : 0.0;
-  m.moment_z_peak = mz_peak_;
+  char why[300] = "";
+  if (last_step_ < first_step_) {
+    std::snprintf(why, sizeof why, "a walk of %d steps has no steady state (steps %d … N−2 need N >= %d)",
+                  last_step_ + 2, first_step_, first_step_ + 2);
+  } else if (!passed_steady_state_) {
+    std::snprintf(why, sizeof why, "the walk ended at t = %.3f s in step %d, before its steady state (steps %d … %d) was over: %s",
+                  last_time_, last_step_seen_, first_step_, last_step_, ending.c_str());
+  }
+  m.steady_valid = why[0] == '\0';
+  m.steady_invalid_reason = why;
+  const double nan = std::nan("");
+  if (!m.steady_valid) {
+    m.shoulder_range_l = m.shoulder_range_r = m.shoulder_stride_range_l = m.shoulder_stride_range_r = nan;
+    m.corr_shoulders = m.corr_shoulder_l_hip_r = m.corr_shoulder_r_hip_l = nan;
+    m.moment_z_rms = m.moment_z_peak = m.moment_z_pred_rms = nan;
+  } else {
+    m.shoulder_range_l = range(shoulder_l_);
+    m.shoulder_range_r = range(shoulder_r_);
+    m.corr_shoulders = correlation(shoulder_l_, shoulder_r_);
+    m.corr_shoulder_l_hip_r = correlation(shoulder_l_, hip_r_);
+    m.corr_shoulder_r_hip_l = correlation(shoulder_r_, hip_l_);
+    m.moment_z_rms = mz_count_ ? std::sqrt(mz_sum2_ / mz_count_) : nan;
+    m.moment_z_pred_rms = mz_count_ ? std::sqrt(mz_pred_sum2_ / mz_count_) : nan;
+    m.moment_z_peak = mz_count_ ? mz_peak_ : nan;
+    // Per stride: steps (3, 4), (5, 6), … while both lie inside the steady state.
+    std::vector<double> stride_l, stride_r;
+    for (int first = first_step_; first + 1 <= last_step_; first += 2) {
+      std::vector<double> l, r;
+      for (size_t i = 0; i < sample_step_.size(); ++i) {
+        if (sample_step_[i] == first || sample_step_[i] == first + 1) l.push_back(shoulder_l_[i]), r.push_back(shoulder_r_[i]);
+      }
+      if (l.empty()) continue;
+      stride_l.push_back(range(l));
+      stride_r.push_back(range(r));
+    }
+    m.strides = static_cast<int>(stride_l.size());
+    m.shoulder_stride_range_l = m.strides ? median(stride_l) : nan;
+    m.shoulder_stride_range_r = m.strides ? median(stride_r) : nan;
+  }
   m.yaw_slip_max = yaw_slip_max_;
   m.yaw_slip_total = yaw_slip_total_;
   if (last_support_ != gait::Support::Double) {  // a walk that ended in single support

@@ -3,18 +3,28 @@
 // foot's measured vertical moment in single support, and stance-foot yaw slip.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "experiment/walk_session.hpp"
 
 namespace armswing::experiment {
 
-// What the metrics say about one walk (degrees, N·m).
+// What the metrics say about one walk (degrees, N·m). The steady-state measures are NaN (null in
+// JSON) unless `steady_valid`.
 struct ArmSwingMetrics {
-  // Samples (10 ms) in the steady state; 0 means the walk never reached it.
+  // True when the walk went through its whole steady state; else `steady_invalid_reason` says why.
+  bool steady_valid = false;
+  std::string steady_invalid_reason;
+  // Samples (10 ms) in the steady state.
   int samples = 0;
-  // Shoulder flexion range (max − min), deg, [left, right].
+  // Shoulder flexion range (max − min over the whole steady state), deg, [left, right]; the
+  // paper's claims use this one.
   double shoulder_range_l = 0.0, shoulder_range_r = 0.0;
+  // Shoulder flexion range per stride (two steps, from step 3 on, whole strides inside the steady
+  // state): the median over strides, deg, [left, right], and the number of strides.
+  double shoulder_stride_range_l = 0.0, shoulder_stride_range_r = 0.0;
+  int strides = 0;
   // Pearson correlation of left with right shoulder flexion.
   double corr_shoulders = 0.0;
   // Correlation of each arm's shoulder flexion with the opposite hip's flexion.
@@ -35,13 +45,21 @@ class ArmSwingAccumulator {
   ArmSwingAccumulator(int steps, long sample_every);
   // Adds one tick.
   void add(const TickRecord& r);
-  // The metrics so far.
-  ArmSwingMetrics result() const;
+  // The metrics so far. `ending`: how the walk ended (status and reason), quoted as the reason
+  // when it did not go through its whole steady state.
+  ArmSwingMetrics result(const std::string& ending) const;
 
  private:
   int first_step_, last_step_;
   long sample_every_, tick_ = 0;
   std::vector<double> shoulder_l_, shoulder_r_, hip_l_, hip_r_;
+  // Step index of each sample.
+  std::vector<int> sample_step_;
+  // True once a tick after the steady state's last step was seen.
+  bool passed_steady_state_ = false;
+  // Time (s) and step index of the last tick added.
+  double last_time_ = 0.0;
+  int last_step_seen_ = 0;
   double mz_sum2_ = 0.0, mz_peak_ = 0.0, mz_pred_sum2_ = 0.0;
   long mz_count_ = 0;
   // Single-support bookkeeping for yaw slip: the support of the previous tick and the stance

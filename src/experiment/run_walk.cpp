@@ -44,7 +44,8 @@ const char* kHeader =
     "shoulder_flex_l,shoulder_flex_r,hip_flex_l,hip_flex_r,"
     "moment_z_l,moment_z_r,moment_z_pred_l,moment_z_pred_r,moment_z_free_l,moment_z_free_r,"
     "force_z_l,force_z_r,force_z_pred_l,force_z_pred_r,cop_l_x,cop_l_y,cop_r_x,cop_r_y,"
-    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,saturated,joint_limits,push_x,push_y\n";
+    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,err_pelvis_z,err_swing_ori,"
+    "saturated,joint_limits,push_x,push_y\n";
 
 void writeRow(std::FILE* f, const TickRecord& r) {
   const wbc::ControlResult& c = *r.control;
@@ -54,7 +55,7 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                "%.4f,%.4f,%.4f,%.4f,"
                "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,"
                "%.3f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f,%.5f,"
-               "%.6f,%.6f,%.5f,%.5f,%.5f,%d,%d,%.1f,%.1f\n",
+               "%.6f,%.6f,%.5f,%.5f,%.5f,%.6f,%.5f,%d,%d,%.1f,%.1f\n",
                r.time, supportName(r.support), r.step_index, r.p_W_com.x(), r.p_W_com.y(), r.p_W_com.z(),
                r.p_W_com_ref.x(), r.p_W_com_ref.y(), r.p_W_zmp_ref.x(), r.p_W_zmp_ref.y(), r.p_W_sole[0].x(),
                r.p_W_sole[0].y(), r.p_W_sole[0].z(), r.p_W_sole[1].x(), r.p_W_sole[1].y(), r.p_W_sole[1].z(),
@@ -65,7 +66,7 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                r.wrench_meas[1].f_W.z(), r.wrench_pred[0][2], r.wrench_pred[1][2], r.wrench_meas[0].p_W_cop.x(),
                r.wrench_meas[0].p_W_cop.y(), r.wrench_meas[1].p_W_cop.x(), r.wrench_meas[1].p_W_cop.y(), c.err_com,
                c.err_swing_pos, c.err_pelvis_ori * kRadToDeg, c.err_torso_ori * kRadToDeg,
-               c.err_head_ori * kRadToDeg, c.saturated, r.joint_limits_active, r.f_W_push.x(), r.f_W_push.y());
+               c.err_head_ori * kRadToDeg, c.err_pelvis_z, c.err_swing_ori * kRadToDeg, c.saturated, r.joint_limits_active, r.f_W_push.x(), r.f_W_push.y());
 }
 
 // The error for a file of the run directory that could not be written (errno says why).
@@ -100,135 +101,196 @@ void publish(const fs::path& staging, const fs::path& out_dir) {
   fs::rename(staging, out_dir);
 }
 
+
+// Walks the session to its end, writing timeseries.csv and qpos.csv into `staging` and the
+// measures into `s` (all but the plan's, which the caller sets, and the wall time).
+void walk(WalkSession& session, const fs::path& staging, const std::string& out_dir, bool progress, long log_every,
+          ArmSwingAccumulator& arm_swing, RunSummary& s) {
+  std::FILE* csv = std::fopen((staging / "timeseries.csv").c_str(), "w");
+  if (!csv) throw writeError("timeseries.csv", out_dir);
+  std::fputs(kHeader, csv);
+  // qpos.csv: the full configuration at the same instants, for replay and rendering.
+  std::FILE* qcsv = std::fopen((staging / "qpos.csv").c_str(), "w");
+  if (!qcsv) {
+    std::fclose(csv);
+    throw writeError("qpos.csv", out_dir);
+  }
+  const mjModel* m = session.world().model();
+  std::fputs("time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz", qcsv);
+  for (int j = 1; j < m->njnt; ++j) std::fprintf(qcsv, ",%s", mj_id2name(m, mjOBJ_JOINT, j));
+  std::fputs("\n", qcsv);
+
+  const int nu = m->nu;
+  const Eigen::VectorXd& margin = session.controller().rangeMargin();
+  std::vector<double> peak(nu, 0.0);
+  std::vector<long> margin_ticks(nu, 0);
+  Rms com, swing, swing_ori, pelvis_z, pelvis, chest, head;
+  long ticks = 0;
+  int last_percent = -1;
+  SessionStatus st = SessionStatus::Running;
+  const auto loop_start = std::chrono::steady_clock::now();
+  while (st == SessionStatus::Running) {
+    if (interruptRequested()) {
+      std::fclose(csv), std::fclose(qcsv);
+      throw Interrupted();
+    }
+    st = session.tick();
+    if (st == SessionStatus::Failed) break;
+    const TickRecord& r = session.record();
+    const wbc::ControlResult& c = *r.control;
+    com.add(c.err_com);
+    if (r.support != gait::Support::Double) swing.add(c.err_swing_pos), swing_ori.add(c.err_swing_ori * kRadToDeg);
+    pelvis_z.add(c.err_pelvis_z);
+    pelvis.add(c.err_pelvis_ori * kRadToDeg);
+    chest.add(c.err_torso_ori * kRadToDeg);
+    head.add(c.err_head_ori * kRadToDeg);
+    for (int i = 0; i < nu; ++i) {
+      peak[i] = std::max(peak[i], std::abs(c.tau[i]));
+      if (margin[i] > 0.0 && c.in_range_margin.size() == nu && c.in_range_margin[i]) ++margin_ticks[i];
+    }
+    if (c.saturated > 0) ++s.saturated_ticks;
+    if (r.joint_limits_active > 0) ++s.joint_limit_ticks;
+    if (c.moment_level_dropped) ++s.moment_level_dropped_ticks;
+    arm_swing.add(r);
+    if (ticks % log_every == 0) {
+      writeRow(csv, r);
+      const mjtNum* q = session.robot().data()->qpos;
+      std::fprintf(qcsv, "%.4f", r.time);
+      for (int i = 0; i < m->nq; ++i) std::fprintf(qcsv, ",%.7f", q[i]);
+      std::fputs("\n", qcsv);
+    }
+    ++ticks;
+    if (progress) {
+      const int percent = static_cast<int>(100.0 * r.time / session.endTime());
+      if (percent != last_percent) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+        const double eta = percent > 0 ? elapsed * (100 - percent) / percent : 0.0;
+        const int filled = percent * 30 / 100;
+        std::fprintf(stderr, "\r  walking [%s%s] t = %6.2f / %.2f s, ETA %.0f s ", std::string(filled, '#').c_str(),
+                     std::string(30 - filled, '.').c_str(), r.time, session.endTime(), eta);
+        last_percent = percent;
+      }
+    }
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  const bool csv_ok = std::fclose(csv) == 0, qcsv_ok = std::fclose(qcsv) == 0;
+  if (!csv_ok) throw writeError("timeseries.csv", out_dir);
+  if (!qcsv_ok) throw writeError("qpos.csv", out_dir);
+
+  s.status = st == SessionStatus::Finished ? "finished" : st == SessionStatus::Fell ? "fell" : "failed";
+  s.reason = session.reason();
+  s.fell = st == SessionStatus::Fell;
+  s.sim_time = session.simTime();
+  s.fall_time = s.sim_time;
+  s.steps_completed = session.stepsCompleted();
+  s.distance = session.robot().p_W_com().x() - session.comStart().x();
+  s.arm_swing = arm_swing.result(s.status + (s.reason.empty() ? "" : ": " + s.reason));
+  s.rms_com = com.value();
+  s.rms_swing_foot = swing.value();
+  s.rms_swing_ori = swing_ori.value();
+  s.rms_pelvis_z = pelvis_z.value();
+  s.rms_pelvis_ori = pelvis.value();
+  s.rms_chest_ori = chest.value();
+  s.rms_head_ori = head.value();
+  for (int i = 0; i < nu; ++i) {
+    const std::string& name = session.human().joints[i].name;
+    s.peak_torque[name] = peak[i];
+    if (margin[i] > 0.0) s.range_margin_ticks[name] = margin_ticks[i];
+  }
+  s.warnings = sim::takeMujocoWarnings();
+}
+
 }  // namespace
 
 std::string toJson(const RunSummary& s) {
-  nlohmann::ordered_json j;
+  using nlohmann::ordered_json;
+  // A measure as JSON: null when it is NaN or infinite (no valid value).
+  const auto measure = [](double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); };
+  ordered_json j;
   j["status"] = s.status;
   j["reason"] = s.reason;
   j["fell"] = s.fell;
-  j["fall_time"] = s.fell ? nlohmann::ordered_json(s.fall_time) : nlohmann::ordered_json(nullptr);
+  j["fall_time"] = s.fell ? ordered_json(s.fall_time) : ordered_json(nullptr);
   j["steps_completed"] = s.steps_completed;
   j["steps_planned"] = s.steps_planned;
   j["distance"] = s.distance;
   j["planned_distance"] = s.planned_distance;
   j["rms_error"] = {{"com_m", s.rms_com},
                     {"swing_foot_m", s.rms_swing_foot},
+                    {"swing_ori_deg", s.rms_swing_ori},
+                    {"pelvis_z_m", s.rms_pelvis_z},
                     {"pelvis_ori_deg", s.rms_pelvis_ori},
                     {"chest_ori_deg", s.rms_chest_ori},
                     {"head_ori_deg", s.rms_head_ori}};
   j["peak_torque_Nm"] = s.peak_torque;
   j["saturated_ticks"] = s.saturated_ticks;
   j["joint_limit_ticks"] = s.joint_limit_ticks;
-  j["plan_cop_error_m"] = s.plan_cop_error;
+  j["moment_level_dropped_ticks"] = s.moment_level_dropped_ticks;
+  j["range_margin_ticks"] = s.range_margin_ticks;
+  j["plan"] = {{"cop_error_max_m", measure(s.plan_cop_error)},
+               {"cop_outside_support_max_m", s.plan_cop_outside},
+               {"cop_outside_tolerance_m", WalkSession::kPlanCopTolerance},
+               {"dry_run_failure", s.plan_failure},
+               {"infeasible", s.plan_infeasible},
+               {"walked_with_force", s.plan_forced}};
   j["sim_time"] = s.sim_time;
   j["wall_time"] = s.wall_time;
   const ArmSwingMetrics& a = s.arm_swing;
-  j["steady_state"] = {{"samples", a.samples},
-                       {"shoulder_flex_range_deg", {{"left", a.shoulder_range_l}, {"right", a.shoulder_range_r}}},
-                       {"corr_shoulder_left_right", a.corr_shoulders},
-                       {"corr_shoulder_opposite_hip", {{"left_vs_hip_right", a.corr_shoulder_l_hip_r},
-                                                       {"right_vs_hip_left", a.corr_shoulder_r_hip_l}}},
-                       {"stance_moment_z_Nm", {{"rms", a.moment_z_rms}, {"peak", a.moment_z_peak},
-                                               {"rms_predicted", a.moment_z_pred_rms}}}};
+  j["steady_state"] = {
+      {"valid", a.steady_valid},
+      {"reason", a.steady_invalid_reason},
+      {"samples", a.samples},
+      {"shoulder_flex_range_deg", {{"left", measure(a.shoulder_range_l)}, {"right", measure(a.shoulder_range_r)}}},
+      {"shoulder_flex_range_per_stride_deg",
+       {{"left", measure(a.shoulder_stride_range_l)}, {"right", measure(a.shoulder_stride_range_r)},
+        {"strides", a.strides}}},
+      {"corr_shoulder_left_right", measure(a.corr_shoulders)},
+      {"corr_shoulder_opposite_hip",
+       {{"left_vs_hip_right", measure(a.corr_shoulder_l_hip_r)}, {"right_vs_hip_left", measure(a.corr_shoulder_r_hip_l)}}},
+      {"stance_moment_z_Nm",
+       {{"rms", measure(a.moment_z_rms)}, {"peak", measure(a.moment_z_peak)}, {"rms_predicted", measure(a.moment_z_pred_rms)}}}};
   j["stance_yaw_slip_deg"] = {{"max", a.yaw_slip_max}, {"total", a.yaw_slip_total}};
   j["mujoco_warnings"] = s.warnings;
   return j.dump(2) + "\n";
 }
 
-RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress) {
+RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress, bool force) {
   const auto wall_start = std::chrono::steady_clock::now();
   sim::takeMujocoWarnings();
   WalkSession session(config);
+  const std::string infeasible = session.planInfeasibility();
   const fs::path staging = makeStaging(out_dir);
   RunSummary s;
+  s.steps_planned = config.gait.steps;
+  s.planned_distance = session.plan().plannedDistance();
+  s.plan_cop_error = session.planCheck().cop_error_max_m;
+  s.plan_cop_outside = session.planCheck().cop_outside_max_m;
+  s.plan_failure = session.planCheck().failure;
+  s.plan_infeasible = infeasible;
+  const int nu = session.world().model()->nu;
+  for (int i = 0; i < nu; ++i) {
+    s.peak_torque[session.human().joints[i].name] = 0.0;
+    if (session.controller().rangeMargin()[i] > 0.0) s.range_margin_ticks[session.human().joints[i].name] = 0;
+  }
+  // One log row (and one arm-swing sample) every 10 ms.
+  const long log_every = std::max(1L, std::lround(0.01 / config.sim.timestep));
+  ArmSwingAccumulator arm_swing(config.gait.steps, log_every);
   try {
     {
       std::ofstream cfg(staging / "config.yaml");
       cfg << toYaml(config);
-      if (!cfg) throw std::runtime_error("cannot write '" + (staging / "config.yaml").string() + "'");
+      if (!cfg) throw writeError("config.yaml", out_dir);
     }
-    std::FILE* csv = std::fopen((staging / "timeseries.csv").c_str(), "w");
-    if (!csv) throw std::runtime_error("cannot write '" + (staging / "timeseries.csv").string() + "'");
-    std::fputs(kHeader, csv);
-    // qpos.csv: the full configuration at the same instants, for replay and rendering.
-    std::FILE* qcsv = std::fopen((staging / "qpos.csv").c_str(), "w");
-    if (!qcsv) throw std::runtime_error("cannot write '" + (staging / "qpos.csv").string() + "'");
-    {
-      const mjModel* m = session.world().model();
-      std::fputs("time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz", qcsv);
-      for (int j = 1; j < m->njnt; ++j) std::fprintf(qcsv, ",%s", mj_id2name(m, mjOBJ_JOINT, j));
-      std::fputs("\n", qcsv);
+    if (!infeasible.empty() && !force) {
+      // Not walked: the run directory records why (no time series).
+      s.status = "infeasible";
+      s.reason = infeasible;
+      s.arm_swing = arm_swing.result("the walk was not started");
+      s.arm_swing.steady_invalid_reason = "the walk was not started: its plan is infeasible";
+    } else {
+      walk(session, staging, out_dir, progress, log_every, arm_swing, s);
+      s.plan_forced = !infeasible.empty();
     }
-
-    const int nu = session.world().model()->nu;
-    std::vector<double> peak(nu, 0.0);
-    Rms com, swing, pelvis, chest, head;
-    // One log row (and one arm-swing sample) every 10 ms.
-    const long log_every = std::max(1L, std::lround(0.01 / config.sim.timestep));
-    ArmSwingAccumulator arm_swing(config.gait.steps, log_every);
-    long ticks = 0;
-    int last_percent = -1;
-    SessionStatus st = SessionStatus::Running;
-    const auto loop_start = std::chrono::steady_clock::now();
-    while (st == SessionStatus::Running) {
-      if (interruptRequested()) throw Interrupted();
-      st = session.tick();
-      if (st == SessionStatus::Failed) break;
-      const TickRecord& r = session.record();
-      const wbc::ControlResult& c = *r.control;
-      com.add(c.err_com);
-      if (r.support != gait::Support::Double) swing.add(c.err_swing_pos);
-      pelvis.add(c.err_pelvis_ori * kRadToDeg);
-      chest.add(c.err_torso_ori * kRadToDeg);
-      head.add(c.err_head_ori * kRadToDeg);
-      for (int i = 0; i < nu; ++i) peak[i] = std::max(peak[i], std::abs(c.tau[i]));
-      if (c.saturated > 0) ++s.saturated_ticks;
-      if (r.joint_limits_active > 0) ++s.joint_limit_ticks;
-      arm_swing.add(r);
-      if (ticks % log_every == 0) {
-        writeRow(csv, r);
-        const mjtNum* q = session.robot().data()->qpos;
-        std::fprintf(qcsv, "%.4f", r.time);
-        for (int i = 0; i < session.world().model()->nq; ++i) std::fprintf(qcsv, ",%.7f", q[i]);
-        std::fputs("\n", qcsv);
-      }
-      ++ticks;
-      if (progress) {
-        const int percent = static_cast<int>(100.0 * r.time / session.endTime());
-        if (percent != last_percent) {
-          const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-          const double eta = percent > 0 ? elapsed * (100 - percent) / percent : 0.0;
-          const int filled = percent * 30 / 100;
-          std::fprintf(stderr, "\r  walking [%s%s] t = %6.2f / %.2f s, ETA %.0f s ", std::string(filled, '#').c_str(),
-                       std::string(30 - filled, '.').c_str(), r.time, session.endTime(), eta);
-          last_percent = percent;
-        }
-      }
-    }
-    if (progress) std::fprintf(stderr, "\n");
-    if (std::fclose(csv) != 0) throw writeError("timeseries.csv", out_dir);
-    if (std::fclose(qcsv) != 0) throw writeError("qpos.csv", out_dir);
-
-    const mjData* d = session.world().data();
-    s.status = st == SessionStatus::Finished ? "finished" : st == SessionStatus::Fell ? "fell" : "failed";
-    s.reason = session.reason();
-    s.fell = st == SessionStatus::Fell;
-    s.fall_time = d->time;
-    s.steps_completed = session.stepsCompleted();
-    s.steps_planned = config.gait.steps;
-    s.distance = session.robot().p_W_com().x() - session.comStart().x();
-    s.planned_distance = session.plan().plannedDistance();
-    s.plan_cop_error = session.zmpDryRunError();
-    s.arm_swing = arm_swing.result();
-    s.rms_com = com.value();
-    s.rms_swing_foot = swing.value();
-    s.rms_pelvis_ori = pelvis.value();
-    s.rms_chest_ori = chest.value();
-    s.rms_head_ori = head.value();
-    for (int i = 0; i < nu; ++i) s.peak_torque[session.human().joints[i].name] = peak[i];
-    s.sim_time = d->time;
-    s.warnings = sim::takeMujocoWarnings();
     s.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     {
       std::ofstream js(staging / "summary.json");

@@ -14,7 +14,8 @@ namespace armswing::experiment {
 
 // What summary.json holds.
 struct RunSummary {
-  // "finished", "fell" or "failed".
+  // "finished", "fell", "failed", or "infeasible" (the plan's centre of pressure leaves the
+  // feet, so the walk was not started; see WalkSession::planInfeasibility).
   std::string status;
   // Why it fell or failed.
   std::string reason;
@@ -25,14 +26,25 @@ struct RunSummary {
   int steps_completed = 0, steps_planned = 0;
   // Forward COM travel, measured and planned, m.
   double distance = 0.0, planned_distance = 0.0;
-  // RMS task errors over the walk: COM (horizontal) and swing sole in m; orientations in deg.
-  double rms_com = 0.0, rms_swing_foot = 0.0, rms_pelvis_ori = 0.0, rms_chest_ori = 0.0, rms_head_ori = 0.0;
+  // RMS task errors over the walk: COM (horizontal), swing sole position and pelvis height in m;
+  // orientations (swing sole in single support; pelvis, chest, head) in deg.
+  double rms_com = 0.0, rms_swing_foot = 0.0, rms_swing_ori = 0.0, rms_pelvis_z = 0.0;
+  double rms_pelvis_ori = 0.0, rms_chest_ori = 0.0, rms_head_ori = 0.0;
   // Largest |τ| per joint, N·m, by joint name.
   std::map<std::string, double> peak_torque;
   // Ticks in which at least one torque hit its limit, or a joint pressed against its range.
   long saturated_ticks = 0, joint_limit_ticks = 0;
-  // Largest whole-body CoP error (m) predicted by the last dry run of the plan (gait planning).
-  double plan_cop_error = 0.0;
+  // Ticks in which the foot-moment level was wanted but dropped (GΦ⁻¹Gᵀ numerically zero).
+  long moment_level_dropped_ticks = 0;
+  // Ticks each range-kept joint (the arms) spent inside its range-keeping margin, by joint name.
+  std::map<std::string, long> range_margin_ticks;
+  // The dry run of the walked plan: largest |CoP − ZMP_ref| (m; ∞ if it stopped early), largest
+  // distance of its CoP outside the support polygon (m), and why it stopped (empty if it did not).
+  double plan_cop_error = 0.0, plan_cop_outside = 0.0;
+  std::string plan_failure;
+  // Why the plan is infeasible (empty if it is not), and whether it was walked anyway (--force).
+  std::string plan_infeasible;
+  bool plan_forced = false;
   // Simulated time and wall-clock time, s.
   double sim_time = 0.0, wall_time = 0.0;
   // Arm swing, stance moment and yaw slip (steady state; see arm_swing_metrics.hpp).
@@ -42,8 +54,10 @@ struct RunSummary {
 };
 
 // Runs the walk described by `config`, writing the run directory `out_dir` (created; an existing
-// run directory there is replaced). `progress`: print a progress line to stderr.
-RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress);
+// run directory there is replaced). `progress`: print a progress line to stderr. A plan the feet
+// cannot carry is not walked (status "infeasible": config.yaml and summary.json only) unless
+// `force`.
+RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress, bool force = false);
 
 // The summary as JSON text.
 std::string toJson(const RunSummary& summary);

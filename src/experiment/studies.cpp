@@ -26,12 +26,16 @@ ordered_json runMetrics(const std::string& run_dir, int exit_status) {
   const nlohmann::json s = readSummary(run_dir);
   const nlohmann::json& ss = s["steady_state"];
   row["status"] = s["status"];
+  row["reason"] = s["reason"];
   row["fell"] = s["fell"];
   row["fall_time"] = s["fall_time"];
   row["steps_completed"] = s["steps_completed"];
   row["distance_m"] = s["distance"];
+  row["steady_state_valid"] = ss["valid"];
   row["shoulder_range_left_deg"] = ss["shoulder_flex_range_deg"]["left"];
   row["shoulder_range_right_deg"] = ss["shoulder_flex_range_deg"]["right"];
+  row["shoulder_stride_range_left_deg"] = ss["shoulder_flex_range_per_stride_deg"]["left"];
+  row["shoulder_stride_range_right_deg"] = ss["shoulder_flex_range_per_stride_deg"]["right"];
   row["corr_shoulder_left_right"] = ss["corr_shoulder_left_right"];
   row["corr_shoulder_left_hip_right"] = ss["corr_shoulder_opposite_hip"]["left_vs_hip_right"];
   row["corr_shoulder_right_hip_left"] = ss["corr_shoulder_opposite_hip"]["right_vs_hip_left"];
@@ -42,6 +46,8 @@ ordered_json runMetrics(const std::string& run_dir, int exit_status) {
   for (const auto& [k, v] : s["rms_error"].items()) row["rms_" + k] = v;
   row["joint_limit_ticks"] = s["joint_limit_ticks"];
   row["saturated_ticks"] = s["saturated_ticks"];
+  row["moment_level_dropped_ticks"] = s["moment_level_dropped_ticks"];
+  row["plan_cop_outside_support_max_m"] = s["plan"]["cop_outside_support_max_m"];
   return row;
 }
 
@@ -55,9 +61,23 @@ ordered_json claim(const std::string& what, double value, const std::string& bou
   return {{"claim", what}, {"value", value}, {"bound", bound}, {"pass", pass}};
 }
 
+// The floors of the "same tracking" claims. The moment torque lies in the task null space of the
+// controller's model, so there the task accelerations with the moment free and zero are equal;
+// the walks can differ only through what that model leaves out, MuJoCo's soft contacts, whose
+// soles sink about 0.1 mm. So a difference in RMS position error above 0.1 mm, or in RMS
+// orientation error above the tilt 0.1 mm makes across a 0.26 m sole (0.02°), is more than the
+// contacts explain. Relative part: 10 % of the free walk's own RMS error.
+constexpr double kSameTrackingFloor_m = 1e-4, kSameTrackingFloor_deg = 0.02;
+
 // The issue's checks for one gait, comparing its free and zero runs.
 ordered_json claimsFor(const ordered_json& free, const ordered_json& zero) {
   ordered_json out = ordered_json::array();
+  for (const auto& [name, run] : {std::pair<const char*, const ordered_json&>{"free", free}, {"zero", zero}}) {
+    const bool finished = run.value("status", "") == "finished";
+    out.push_back(claim(std::string(name) + ": the walk finished", finished ? 1.0 : 0.0, "status finished", finished));
+  }
+  const double dropped = num(zero, "moment_level_dropped_ticks");
+  out.push_back(claim("zero: ticks with the moment level dropped", dropped, "== 0", dropped == 0.0));
   const double ratio = num(zero, "stance_moment_z_rms_Nm") / num(free, "stance_moment_z_rms_Nm");
   out.push_back(claim("zero: RMS stance |m_z| / free's", ratio, "<= 0.10", ratio <= 0.10));
   const double c = num(zero, "corr_shoulder_left_right");
@@ -73,12 +93,20 @@ ordered_json claimsFor(const ordered_json& free, const ordered_json& zero) {
   for (const auto& [k, v] : free.items()) {
     if (k.rfind("rms_", 0) != 0) continue;
     const bool metres = k.find("_m") == k.size() - 2;
-    const double f = v.get<double>(), z = num(zero, k.c_str()), diff = std::abs(z - f);
-    const double allowed = std::max(0.1 * std::abs(f), metres ? 0.002 : 0.2);
+    const double f = num(free, k.c_str()), z = num(zero, k.c_str()), diff = std::abs(z - f);
+    const double allowed = std::max(0.1 * std::abs(f), metres ? kSameTrackingFloor_m : kSameTrackingFloor_deg);
     out.push_back(claim("same tracking: |zero − free| " + k, diff,
-                        "<= max(10 %, " + std::string(metres ? "2 mm" : "0.2 deg") + ")", diff <= allowed));
+                        "<= max(10 %, " + std::string(metres ? "0.1 mm" : "0.02 deg") + ")", diff <= allowed));
   }
   return out;
+}
+
+// A CSV field: quoted (quotes doubled) when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char ch : text) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return quoted + "\"";
 }
 
 // Writes a list of rows as CSV (columns from the first row that has the most keys).
@@ -98,7 +126,7 @@ std::string toCsv(const ordered_json& rows) {
       out << (first ? "" : ",");
       first = false;
       if (!r.contains(k) || r[k].is_null()) continue;
-      out << (r[k].is_string() ? r[k].get<std::string>() : r[k].dump());
+      out << csvField(r[k].is_string() ? r[k].get<std::string>() : r[k].dump());
     }
     out << "\n";
   }
@@ -177,6 +205,15 @@ nlohmann::json sweep(const std::string& config_path, const std::vector<std::stri
   writeFileAtomically((fs::path(out_dir) / "sweep.csv").string(), toCsv(table));
   if (interruptRequested()) throw Interrupted();
   return table;
+}
+
+int failedClaims(const nlohmann::json& comparison) {
+  int failed = 0;
+  for (const char* gait : {"static", "dynamic"}) {
+    if (!comparison.contains(gait)) continue;
+    for (const auto& c : comparison[gait]["claims"]) failed += c["pass"].get<bool>() ? 0 : 1;
+  }
+  return failed;
 }
 
 std::string claimsTable(const nlohmann::json& comparison) {

@@ -21,6 +21,9 @@ nlohmann::json reproduce(const std::string& config_dir, const std::string& out_d
 nlohmann::json sweep(const std::string& config_path, const std::vector<std::string>& sets, const std::string& vary_key,
                      const std::vector<std::string>& values, const std::string& out_dir, int parallel, bool progress);
 
+// Number of claims of the comparison that fail.
+int failedClaims(const nlohmann::json& comparison);
+
 // The comparison's claims as a readable table (one line per claim, PASS/FAIL and the figures).
 std::string claimsTable(const nlohmann::json& comparison);
 

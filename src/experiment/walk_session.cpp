@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "experiment/standing_pose.hpp"
+#include "gait/support_polygon.hpp"
 
 namespace armswing::experiment {
 
@@ -25,6 +26,17 @@ int jointQposAddress(const mjModel* m, const char* name) {
   const int id = mj_name2id(m, mjOBJ_JOINT, name);
   if (id < 0) throw sim::MujocoError(std::string("model has no joint '") + name + "'");
   return m->jnt_qposadr[id];
+}
+
+// The controller's status in words.
+const char* controlStatusText(wbc::ControlStatus s) {
+  switch (s) {
+    case wbc::ControlStatus::Ok: return "ok";
+    case wbc::ControlStatus::SingularContact: return "singular contact space (Λ_c or Φ)";
+    case wbc::ControlStatus::SingularTask: return "singular task inertia (Λ*)";
+    case wbc::ControlStatus::NonFinite: return "non-finite torque";
+  }
+  return "unknown controller status";
 }
 
 // Yaw of a rotation about W z, rad.
@@ -160,19 +172,18 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   // cart-table ZMP by the CoP error it predicts, until the whole-body CoP follows ZMP_ref. Every
   // corrected plan is dry-run again; one that makes the error larger is not kept. The dry runs
   // leave the foot moment free, so every foot-moment condition walks the same plan.
+  // A dry run that stops early counts as an infinite error, so it is never kept as "better".
   gait::GaitParams best = gp;
-  zmp_dry_run_error_ = std::numeric_limits<double>::infinity();
   for (int iter = 0; iter <= kZmpCorrectionIterations; ++iter) {
-    const std::vector<Eigen::Vector2d> error = dryRunCopError(d->qpos);
-    double max_error = error.empty() ? std::numeric_limits<double>::infinity() : 0.0;
-    for (const Eigen::Vector2d& e : error) max_error = std::max(max_error, e.norm());
-    if (!(max_error < zmp_dry_run_error_)) {
+    PlanCheck check;
+    const std::vector<Eigen::Vector2d> error = dryRun(d->qpos, check);
+    if (iter > 0 && !(check.cop_error_max_m < plan_check_.cop_error_max_m)) {
       plan_ = std::make_unique<gait::GaitPlan>(best);
       break;
     }
-    zmp_dry_run_error_ = max_error;
+    plan_check_ = check;
     best = gp;
-    if (iter == kZmpCorrectionIterations) break;
+    if (iter == kZmpCorrectionIterations || !check.failure.empty()) break;
     gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
     for (size_t k = 0; k < error.size(); ++k) gp.zmp_offset[k] -= error[k];
     plan_ = std::make_unique<gait::GaitPlan>(gp);
@@ -210,42 +221,88 @@ void WalkSession::fillReference(double t) {
   }
 }
 
-std::vector<Eigen::Vector2d> WalkSession::dryRunCopError(const mjtNum* qpos0) {
+std::vector<Eigen::Vector2d> WalkSession::dryRun(const mjtNum* qpos0, PlanCheck& check) {
   const mjModel* m = world_->model();
   std::vector<double> q(qpos0, qpos0 + m->nq), v(m->nv, 0.0);
   Eigen::VectorXd qdd(m->nv);
   const double dt = config_.sim.timestep, plan_dt = plan_->params().plan_dt;
   std::vector<Eigen::Vector2d> error;
+  check = PlanCheck{};
+  double error_max = 0.0;
   const int ticks = static_cast<int>(std::ceil(plan_->duration() / dt));
   for (int i = 0; i <= ticks; ++i) {
     const double t = i * dt;
     robot_->update(q.data(), v.data());
     fillReference(t);
     const wbc::ControlResult& res = controller_->compute(ref_);
-    if (res.status != wbc::ControlStatus::Ok) break;
-    // Sample the predicted whole-body CoP every plan_dt.
+    if (res.status != wbc::ControlStatus::Ok) {
+      check.failure = std::string(controlStatusText(res.status)) + " at t = " + std::to_string(t) + " s";
+      return error;
+    }
+    // Sample the predicted whole-body CoP every plan_dt, and how far it lies outside the soles
+    // that the schedule puts on the ground.
     if (static_cast<double>(error.size()) * plan_dt <= t + 1e-9) {
       Eigen::Vector3d f = Eigen::Vector3d::Zero(), mo = Eigen::Vector3d::Zero();
+      std::vector<Eigen::Vector2d> corners;
       for (int foot = 0; foot < 2; ++foot) {
-        const Eigen::Vector3d p = robot_->p_W_site(world_->soleSites()[foot]);
+        const int site = world_->soleSites()[foot];
+        const Eigen::Vector3d p = robot_->p_W_site(site);
         const Eigen::Vector3d fi = res.wrench_pred[foot].head<3>();
         f += fi;
         mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
+        const bool on_ground = sample_.support == gait::Support::Double ||
+                               (foot == 0) == (sample_.support == gait::Support::Left);
+        if (!on_ground) continue;
+        const std::vector<Eigen::Vector2d> c = gait::soleCorners(
+            p.head<2>(), robot_->R_W_site(site).col(0).head<2>(), human_.foot_length_m, human_.foot_width_m);
+        corners.insert(corners.end(), c.begin(), c.end());
       }
       const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
       error.push_back(cop - sample_.p_W_zmp);
+      error_max = std::max(error_max, error.back().norm());
+      const double outside = gait::distanceOutsideHull(cop, corners);
+      if (outside > check.cop_outside_max_m) {
+        check.cop_outside_max_m = outside;
+        check.t_outside_max = t;
+        check.support_at_max = sample_.support;
+        check.step_at_max = sample_.step_index;
+      }
     }
     controller_->predictAcceleration(ref_.support, res.tau, qdd);
     for (int j = 0; j < m->nv; ++j) v[j] += dt * qdd[j];
     mj_integratePos(m, q.data(), v.data(), dt);
   }
+  check.cop_error_max_m = error_max;
   return error;
+}
+
+std::string WalkSession::planInfeasibility() const {
+  const PlanCheck& c = plan_check_;
+  const gait::GaitParams& g = plan_->params();
+  char what[200];
+  std::snprintf(what, sizeof what, "steps of %.3f m every %.3f s (gait.step_length, gait.half_period)", g.step_length,
+                g.half_period);
+  if (!c.failure.empty()) {
+    return std::string("the plan cannot be walked: with ") + what + " the controller's dry run of it stopped: " +
+           c.failure + ". Choose shorter steps or a longer half period, or pass --force to walk it anyway";
+  }
+  if (c.cop_outside_max_m <= kPlanCopTolerance) return "";
+  char msg[600];
+  std::snprintf(msg, sizeof msg,
+                "the plan cannot be walked: %s need a centre of pressure %.3f m outside the %s at t = %.3f s "
+                "(step %d; the dry run of the plan, ideal contacts); allowed: %.3f m. Choose shorter steps or a longer "
+                "half period, or pass --force to walk it anyway",
+                what, c.cop_outside_max_m,
+                c.support_at_max == gait::Support::Double ? "two soles' support polygon" : "stance sole",
+                c.t_outside_max, c.step_at_max, kPlanCopTolerance);
+  return msg;
 }
 
 SessionStatus WalkSession::tick() {
   if (status_ != SessionStatus::Running) return status_;
   mjData* d = world_->data();
   const double t = d->time;
+  sim_time_ = t;
   robot_->update(d->qpos, d->qvel);
   if (!Eigen::Map<const Eigen::VectorXd>(d->qpos, world_->model()->nq).allFinite() ||
       !Eigen::Map<const Eigen::VectorXd>(d->qvel, world_->model()->nv).allFinite()) {
@@ -258,9 +315,7 @@ SessionStatus WalkSession::tick() {
   const wbc::ControlResult& res = controller_->compute(ref_);
   if (res.status != wbc::ControlStatus::Ok) {
     status_ = SessionStatus::Failed;
-    static const char* kWhy[] = {"ok", "singular contact space (Λ_c or Φ)", "singular task inertia (Λ*)",
-                                 "non-finite torque"};
-    reason_ = std::string(kWhy[static_cast<int>(res.status)]) + " at t = " + std::to_string(t) + " s";
+    reason_ = std::string(controlStatusText(res.status)) + " at t = " + std::to_string(t) + " s";
     return status_;
   }
 
@@ -293,6 +348,7 @@ SessionStatus WalkSession::tick() {
     status_ = SessionStatus::Failed;
     return status_;
   }
+  sim_time_ = d->time;
   r.wrench_meas = world_->measureFeet();
   r.joint_limits_active = world_->activeJointLimits();
 

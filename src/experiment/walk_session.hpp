@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,6 +53,22 @@ struct TickRecord {
   const wbc::ControlResult* control = nullptr;
 };
 
+// What the last dry run of the plan predicts (the controller on its own model along the plan,
+// ideal contacts, foot moment free): how closely the whole-body centre of pressure follows the
+// reference ZMP, and whether the feet can carry it.
+struct PlanCheck {
+  // Largest |predicted CoP − reference ZMP|, m; ∞ when the dry run did not reach the plan's end.
+  double cop_error_max_m = std::numeric_limits<double>::infinity();
+  // Largest distance of the predicted CoP outside the support polygon (the soles' convex hull), m.
+  double cop_outside_max_m = 0.0;
+  // Where that largest distance is: time (s), contact schedule and step index.
+  double t_outside_max = 0.0;
+  gait::Support support_at_max = gait::Support::Double;
+  int step_at_max = 0;
+  // Empty when the dry run reached the plan's end; else why the controller stopped there.
+  std::string failure;
+};
+
 // A walk in progress.
 class WalkSession {
  public:
@@ -83,8 +100,15 @@ class WalkSession {
   sim::World& world() { return *world_; }
   wbc::WholeBodyController& controller() { return *controller_; }
   const robot::RobotView& robot() const { return *robot_; }
-  // Largest CoP error (m) the last dry run predicted, before its correction was applied.
-  double zmpDryRunError() const { return zmp_dry_run_error_; }
+  // The dry run of the plan being walked (its CoP error before that plan's own correction).
+  const PlanCheck& planCheck() const { return plan_check_; }
+  // Empty if the feet can carry the plan (the dry run finished and its CoP stays within
+  // kPlanCopTolerance of the support polygon); else what makes it infeasible, in words.
+  std::string planInfeasibility() const;
+  // Distance the dry run's CoP may lie outside the support polygon for a plan to be walked, m.
+  static constexpr double kPlanCopTolerance = 0.01;
+  // Simulated time reached, s: the time of the last tick that stepped, or of the tick that failed.
+  double simTime() const { return sim_time_; }
   // Horizontal COM at the start, m.
   const Eigen::Vector2d& comStart() const { return com_start_; }
 
@@ -92,8 +116,9 @@ class WalkSession {
   // Samples the plan at t into sample_ and the controller reference ref_.
   void fillReference(double t);
   // Runs the controller along the plan on its own model (ideal contacts, state integrated from
-  // qpos0 at rest) and returns, every plan_dt, predicted whole-body CoP − reference ZMP, W, m.
-  std::vector<Eigen::Vector2d> dryRunCopError(const mjtNum* qpos0);
+  // qpos0 at rest). Returns, every plan_dt, predicted whole-body CoP − reference ZMP (W, m), and
+  // fills `check` (a run that stops early has an infinite CoP error).
+  std::vector<Eigen::Vector2d> dryRun(const mjtNum* qpos0, PlanCheck& check);
 
   // Distance from their range limits the posture level keeps the arm joints at, rad.
   static constexpr double kArmRangeMargin = 0.25;
@@ -113,7 +138,8 @@ class WalkSession {
   std::string reason_;
   double end_time_ = 0.0;
   double z_pelvis_ref_ = 0.0;
-  double zmp_dry_run_error_ = 0.0;
+  PlanCheck plan_check_;
+  double sim_time_ = 0.0;
   // Standing COM height, m (the ZMP's cart-table height).
   double com_height_ = 0.0;
   int steps_completed_ = 0;

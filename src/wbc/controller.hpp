@@ -77,6 +77,10 @@ struct ControlResult {
   double err_pelvis_ori = 0.0, err_torso_ori = 0.0, err_head_ori = 0.0, err_pelvis_z = 0.0;
   // Number of joints whose torque was clipped to its limit this tick.
   int saturated = 0;
+  // True when the foot-moment level was wanted (single support, limited) but dropped.
+  bool moment_level_dropped = false;
+  // Per actuated joint (k): 1 while inside its range-keeping margin, else 0.
+  Eigen::VectorXi in_range_margin;
   // Ok, or why not.
   ControlStatus status = ControlStatus::Ok;
 };
@@ -102,6 +106,8 @@ class WholeBodyController {
   // One control tick for the robot's current state. Allocation-free.
   const ControlResult& compute(const TaskReference& ref);
 
+  // Range-keeping margin per actuated joint (k, rad; 0 = none).
+  const Eigen::VectorXd& rangeMargin() const { return range_margin_; }
   // The contact space of the last tick's support mode (for tests and diagnostics).
   const ContactSpace& contactSpace(Support s) const;
   // Task rows of a support mode: 12 in double support, 18 in single support.
