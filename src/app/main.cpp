@@ -128,6 +128,13 @@ int parallelJobs(int requested) {
   return requested > 0 ? requested : static_cast<int>(cores > 0 ? cores : 1);
 }
 
+// A measure of a result row printed with `format`, or "n/a" where it has none (no valid steady state).
+std::string cell(const nlohmann::json& row, const char* key, const char* format) {
+  char text[32] = "n/a";
+  if (row.contains(key) && row[key].is_number()) std::snprintf(text, sizeof text, format, row[key].get<double>());
+  return text;
+}
+
 // `armswing reproduce`: the paper's four runs and the claims, then the report page.
 int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int jobs, bool report) {
   const nlohmann::json c = experiment::reproduce(config_dir, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
@@ -141,11 +148,10 @@ int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int 
         std::printf("  %-7s %-5s error (see %s/logs/%s_%s.log)\n", gait, cond, out_dir.c_str(), gait, cond);
         continue;
       }
-      std::printf("  %-7s %-5s %-9s %12.1f %12.1f %9.2f %9.2f %9.2f %9.3f N·m\n", gait, cond,
-                  r["status"].get<std::string>().c_str(), r["shoulder_range_left_deg"].get<double>(),
-                  r["shoulder_range_right_deg"].get<double>(), r["corr_shoulder_left_right"].get<double>(),
-                  r["corr_shoulder_left_hip_right"].get<double>(), r["corr_shoulder_right_hip_left"].get<double>(),
-                  r["stance_moment_z_rms_Nm"].get<double>());
+      std::printf("  %-7s %-5s %-9s %12s %12s %9s %9s %9s %9s N·m\n", gait, cond, r["status"].get<std::string>().c_str(),
+                  cell(r, "shoulder_range_left_deg", "%.1f").c_str(), cell(r, "shoulder_range_right_deg", "%.1f").c_str(),
+                  cell(r, "corr_shoulder_left_right", "%.2f").c_str(), cell(r, "corr_shoulder_left_hip_right", "%.2f").c_str(),
+                  cell(r, "corr_shoulder_right_hip_left", "%.2f").c_str(), cell(r, "stance_moment_z_rms_Nm", "%.3f").c_str());
     }
   }
   std::printf("claims:\n%s", experiment::claimsTable(c).c_str());
@@ -189,12 +195,6 @@ int cmdSweep(const std::string& config_path, const std::vector<std::string>& set
       experiment::sweep(config_path, sets, key, values, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
   std::printf("%s/sweep.csv, sweep.json\n", out_dir.c_str());
   std::printf("  %-28s %-9s %10s %10s %12s %12s\n", key.c_str(), "status", "range L°", "range R°", "RMS |m_z|", "yaw slip°");
-  // A measure of the table, or "—" where it has none (no valid steady state).
-  const auto cell = [](const nlohmann::json& r, const char* k, const char* format) {
-    char text[32] = "—";
-    if (r.contains(k) && r[k].is_number()) std::snprintf(text, sizeof text, format, r[k].get<double>());
-    return std::string(text);
-  };
   int not_finished = 0;
   for (const auto& r : table) {
     const std::string status = r["status"].get<std::string>();

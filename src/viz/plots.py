@@ -231,7 +231,7 @@ class Sweep:
         return np.array([s.strip() != "finished" for s in self.columns["status"]])
 
     # Per point: True when the walk finished but had no steady-state steps (too few steps), so
-    # its steady-state measures are zeros.
+    # its steady-state measures are empty (null in summary.json).
     def no_steady_state(self):
         return ~self.not_finished() & (np.array(self.samples) == 0)
 
@@ -321,11 +321,13 @@ def walk_title(walk):
     return title
 
 
-# The steady-state measures of summary.json, or None when absent or meaningless (the walk fell:
-# its measures then are zeros or include the fall).
+# The steady-state measures of summary.json, or None when absent or meaningless (the walk fell or
+# did not go through its steady state: summary.json then marks them invalid, null, with a reason).
 def steady_state(walk):
     ss = walk.summary.get("steady_state")
     if not isinstance(ss, dict) or walk.summary.get("fell") or walk.summary.get("status") == "failed":
+        return None
+    if ss.get("valid") is False:
         return None
     samples = ss.get("samples")
     return ss if not isinstance(samples, (int, float)) or samples >= 2 else None

@@ -59,7 +59,7 @@ TEST_P(Walks, CompletesThePlanAndTracksItsTasks) {
                           "foot_l_y", "foot_l_z", "foot_r_x", "foot_r_y", "foot_r_z", "pelvis_z", "shoulder_flex_l",
                           "shoulder_flex_r", "hip_flex_l", "hip_flex_r", "moment_z_l", "moment_z_r", "force_z_l",
                           "force_z_r", "err_com", "err_swing_foot", "err_pelvis_ori", "err_chest_ori",
-                          "err_head_ori"}) {
+                          "err_head_ori", "err_pelvis_z", "err_swing_ori"}) {
     EXPECT_NE(("," + header + ",").find(std::string(",") + col + ","), std::string::npos) << col;
   }
   long rows = 0;
