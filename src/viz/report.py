@@ -87,6 +87,8 @@ COMPARISON_COLS = [
     ("distance_m", "distance (m)", None),
     ("shoulder_range_left_deg", "shoulder range L (°)", None),
     ("shoulder_range_right_deg", "shoulder range R (°)", None),
+    ("shoulder_stride_range_left_deg", "per-stride range L (°, median)", None),
+    ("shoulder_stride_range_right_deg", "per-stride range R (°, median)", None),
     ("corr_shoulder_left_right", "corr(L, R)", None),
     ("corr_shoulder_left_hip_right", "corr(L, hip R)", None),
     ("corr_shoulder_right_hip_left", "corr(R, hip L)", None),
@@ -94,10 +96,13 @@ COMPARISON_COLS = [
     ("stance_moment_z_peak_Nm", "stance peak |m_z| (N·m)", None),
     ("rms_com_m", "RMS COM error (m)", None),
     ("rms_swing_foot_m", "RMS swing foot error (m)", None),
+    ("rms_swing_ori_deg", "RMS swing foot ori. error (°)", None),
+    ("rms_pelvis_z_m", "RMS pelvis height error (m)", None),
     ("rms_pelvis_ori_deg", "RMS pelvis ori. error (°)", None),
     ("rms_chest_ori_deg", "RMS chest ori. error (°)", None),
     ("rms_head_ori_deg", "RMS head ori. error (°)", None),
     ("joint_limit_ticks", "joint-limit ticks", None),
+    ("moment_level_dropped_ticks", "moment level dropped (ticks)", None),
 ]
 
 
