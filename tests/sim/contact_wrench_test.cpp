@@ -2,6 +2,9 @@
 // contact wrenches carry the body's weight and agree with the controller's prediction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "experiment/config.hpp"
 #include "experiment/walk_session.hpp"
 
@@ -12,6 +15,19 @@ TEST(ContactWrench, QuietStanceMatchesPredictionAndCarriesTheWeight) {
   experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml", {});
   experiment::WalkSession session(config);
   const double weight = session.robot().totalMass() * 9.81;
+  // The scale that matters is a centre-of-pressure error of 1 mm, m (1 % of the sole's 0.10 m
+  // width; the walks' COM tracking is judged at 1 cm).
+  constexpr double kCop_m = 1e-3;
+  // A per-foot vertical-load error Δf moves the whole-body CoP by Δf·(width/2)/weight: the force
+  // tolerance keeps that under kCop_m, N (≈ 8 N).
+  const double tol_f_N = kCop_m * weight / (0.5 * config.gait.step_width);
+  // Vertical moment, N·m: below the smallest stance moment the project reports (static walk with
+  // m_z held at zero: RMS 0.0058 N·m) and 0.07 % of the static free walk's RMS 1.53 N·m, so a
+  // prediction error could not pass for either.
+  constexpr double kTolMz_Nm = 1e-3;
+  // Measured − predicted per foot, component-wise [f; m]: largest |·| and sum of squares.
+  std::array<Eigen::Matrix<double, 6, 1>, 2> max_abs, sum_sq;
+  for (int foot = 0; foot < 2; ++foot) max_abs[foot].setZero(), sum_sq[foot].setZero();
   int checked = 0;
   while (session.tick() == experiment::SessionStatus::Running && session.record().time < 1.0) {
     const experiment::TickRecord& r = session.record();
@@ -21,15 +37,28 @@ TEST(ContactWrench, QuietStanceMatchesPredictionAndCarriesTheWeight) {
       const sim::FootWrench& m = r.wrench_meas[foot];
       const Eigen::Matrix<double, 6, 1>& p = r.wrench_pred[foot];
       f_meas += m.f_W.z();
-      EXPECT_NEAR(m.f_W.z(), p[2], 0.03 * weight) << r.time;
-      EXPECT_LT((m.f_W - p.head<3>()).norm(), 0.03 * weight) << r.time;
-      EXPECT_LT((m.m_W_sole - p.tail<3>()).norm(), 0.03 * weight * 0.1) << r.time;  // 3 % at 0.1 m
+      const Eigen::Vector3d df = m.f_W - p.head<3>(), dm = m.m_W_sole - p.tail<3>();
+      EXPECT_LT(df.norm(), tol_f_N) << r.time;
+      // Horizontal moment about the sole centre = CoP offset × load: 1 mm at this foot's load.
+      EXPECT_LT(dm.head<2>().norm(), kCop_m * m.f_W.z()) << r.time;
+      EXPECT_NEAR(m.m_W_sole.z(), p[5], kTolMz_Nm) << r.time;
       EXPECT_GE(m.contacts, 3);
+      Eigen::Matrix<double, 6, 1> e;
+      e << df, dm;
+      max_abs[foot] = max_abs[foot].cwiseMax(e.cwiseAbs());
+      sum_sq[foot] += e.cwiseProduct(e);
     }
     EXPECT_NEAR(f_meas, weight, 0.005 * weight) << r.time;
     ++checked;
   }
   EXPECT_GT(checked, 500);
+  for (int foot = 0; foot < 2; ++foot) {
+    const Eigen::Matrix<double, 6, 1> rms = (sum_sq[foot] / std::max(checked, 1)).cwiseSqrt();
+    std::printf("quiet stance, %s foot, measured - predicted [f_x f_y f_z (N); m_x m_y m_z (N m)]:\n"
+                "  max %.2e %.2e %.2e; %.2e %.2e %.2e\n  RMS %.2e %.2e %.2e; %.2e %.2e %.2e\n",
+                foot == 0 ? "left" : "right", max_abs[foot][0], max_abs[foot][1], max_abs[foot][2], max_abs[foot][3],
+                max_abs[foot][4], max_abs[foot][5], rms[0], rms[1], rms[2], rms[3], rms[4], rms[5]);
+  }
 }
 
 TEST(ContactWrench, FreeMomentIsTheMomentAboutTheCentreOfPressure) {
