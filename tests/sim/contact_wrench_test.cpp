@@ -1,15 +1,71 @@
 // Identity 7 of controller-math.md §5 and the measurement of §6: in quiet stance the simulator's
-// contact wrenches carry the body's weight and agree with the controller's prediction.
+// contact wrenches carry the body's weight and agree with the controller's prediction; the
+// measured foot wrench, its centre of pressure and free moment agree with MuJoCo's own constraint
+// forces on the floating base.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "experiment/config.hpp"
 #include "experiment/walk_session.hpp"
 
 namespace armswing {
 namespace {
+
+// A wrench on one foot: force (W, N) and moment about the sole centre (W, N·m).
+struct SoleWrench {
+  // Force on the foot, W, N.
+  Eigen::Vector3d f_W = Eigen::Vector3d::Zero();
+  // Moment about the sole centre, W, N·m.
+  Eigen::Vector3d m_W_sole = Eigen::Vector3d::Zero();
+};
+
+// The ground's wrench on one foot by a path that shares nothing with World::measureFeet but the
+// solver's efc_force: the generalized force J_efcᵀ f_efc of that foot's contact rows alone,
+// read on the free joint. Its translational rows are the net force (W); its rotational rows the
+// moment about the joint anchor in the root body's frame (MuJoCo's free-joint convention).
+// MuJoCo's constraint Jacobian thus does the contact-frame rotation, the sign (which geom is
+// pushed) and the lever arms; the test only moves the moment from the anchor to the sole centre.
+SoleWrench constraintWrenchOnFoot(sim::World& world, int foot) {
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  int free_joint = -1;
+  for (int j = 0; j < m->njnt && free_joint < 0; ++j) free_joint = m->jnt_type[j] == mjJNT_FREE ? j : -1;
+  if (free_joint < 0) {
+    ADD_FAILURE() << "model has no free joint";
+    return {};
+  }
+  // efc_force with every row zeroed but those of this foot's contacts.
+  std::vector<mjtNum> f_efc(d->nefc, 0.0), qfrc(m->nv, 0.0);
+  const int geom = world.footGeoms()[foot];
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    if (c.efc_address < 0 || (c.geom1 != geom && c.geom2 != geom)) continue;
+    // Rows of one contact: dim for elliptic cones (and frictionless), 2(dim − 1) pyramid edges.
+    const int rows = m->opt.cone == mjCONE_ELLIPTIC || c.dim == 1 ? c.dim : 2 * (c.dim - 1);
+    for (int r = 0; r < rows; ++r) f_efc[c.efc_address + r] = d->efc_force[c.efc_address + r];
+  }
+  mj_mulJacTVec(m, d, qfrc.data(), f_efc.data());
+  const int dof = m->jnt_dofadr[free_joint];
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_W_root(d->xmat + 9 * m->jnt_bodyid[free_joint]);
+  const Eigen::Vector3d p_W_anchor = Eigen::Map<const Eigen::Vector3d>(d->xanchor + 3 * free_joint);
+  const Eigen::Vector3d p_W_sole = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * world.soleSites()[foot]);
+  SoleWrench w;
+  w.f_W = Eigen::Map<const Eigen::Vector3d>(qfrc.data() + dof);
+  const Eigen::Vector3d m_W_anchor = R_W_root * Eigen::Map<const Eigen::Vector3d>(qfrc.data() + dof + 3);
+  w.m_W_sole = m_W_anchor + (p_W_anchor - p_W_sole).cross(w.f_W);
+  return w;
+}
+
+// Round-off bound for two summations of the same contact forces (a few terms, lever arms ≤ 1 m
+// from the pelvis): relative 1e-9 of the wrench's size, N or N·m.
+double roundOff(const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W) {
+  constexpr double kRelative = 1e-9, kLever_m = 1.0;
+  return kRelative * (1.0 + kLever_m * f_W.norm() + m_W.norm());
+}
 
 TEST(ContactWrench, QuietStanceMatchesPredictionAndCarriesTheWeight) {
   experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml", {});
@@ -61,21 +117,70 @@ TEST(ContactWrench, QuietStanceMatchesPredictionAndCarriesTheWeight) {
   }
 }
 
+// World::measureFeet sums each foot's contacts with its own frames, signs and lever arms; MuJoCo's
+// constraint Jacobian does the same sum independently. Every tick of a dynamic walk (double and
+// single support, touchdowns, lift-offs), per foot.
+TEST(ContactWrench, FootWrenchIsItsContactsGeneralizedForceOnTheFreeJoint) {
+  experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/dynamic.yaml", {});
+  experiment::WalkSession session(config);
+  // Foot-ticks with any contact, and those with a vertical load above 50 N.
+  int touching = 0, loaded = 0;
+  while (session.tick() == experiment::SessionStatus::Running && session.record().time < 4.0) {
+    const experiment::TickRecord& r = session.record();
+    for (int foot = 0; foot < 2; ++foot) {
+      const sim::FootWrench& w = r.wrench_meas[foot];
+      const SoleWrench ref = constraintWrenchOnFoot(session.world(), foot);
+      const double tol = roundOff(ref.f_W, ref.m_W_sole);
+      EXPECT_LT((w.f_W - ref.f_W).norm(), tol) << r.time << " foot " << foot;
+      EXPECT_LT((w.m_W_sole - ref.m_W_sole).norm(), tol) << r.time << " foot " << foot;
+      touching += w.contacts > 0;
+      loaded += w.f_W.z() > 50.0;
+    }
+  }
+  EXPECT_EQ(session.status(), experiment::SessionStatus::Running);
+  // 2 s of standing on two feet, then steps: loaded feet, and feet touching with little load
+  // (touchdowns, lift-offs) among them.
+  EXPECT_GT(loaded, 4000);
+  EXPECT_GT(touching, loaded);
+}
+
+// The centre of pressure is the point of the sole plane about which the ground's wrench has no
+// horizontal moment, and the free moment is the vertical moment about it. Checked on the
+// independent wrench of constraintWrenchOnFoot; the CoP must also lie on the sole, since every
+// contact point is a corner of the foot box.
 TEST(ContactWrench, FreeMomentIsTheMomentAboutTheCentreOfPressure) {
   experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/dynamic.yaml", {});
   experiment::WalkSession session(config);
+  const mjModel* m = session.world().model();
+  const mjData* d = session.world().data();
+  // Vertical load below which a foot's CoP is not checked, N (7 % of the weight: a foot that only
+  // touches has a CoP ill-conditioned by its small normal force).
+  constexpr double kMinLoad_N = 50.0;
+  // How far the CoP may lie outside the sole rectangle, m: contacts sit at the box corners, and a
+  // horizontal force f_h ≤ μ f_z (μ = 1) applied half a penetration depth (≤ 0.12 mm in this walk)
+  // above the sole plane moves the CoP by at most μ·depth/2, below this.
+  constexpr double kCopOutside_m = 1e-4;
   int checked = 0;
   while (session.tick() == experiment::SessionStatus::Running && session.record().time < 4.0) {
     const experiment::TickRecord& r = session.record();
     for (int foot = 0; foot < 2; ++foot) {
       const sim::FootWrench& w = r.wrench_meas[foot];
-      if (w.f_W.z() < 50.0) continue;
-      // Moments about the CoP have no horizontal part; transporting back gives M(o).
-      const Eigen::Vector3d o = r.p_W_sole[foot];
-      const Eigen::Vector3d m_cop = w.m_W_sole - (w.p_W_cop - o).cross(w.f_W);
-      EXPECT_NEAR(m_cop.x(), 0.0, 1e-6 * (1 + w.m_W_sole.norm()));
-      EXPECT_NEAR(m_cop.y(), 0.0, 1e-6 * (1 + w.m_W_sole.norm()));
-      EXPECT_NEAR(m_cop.z(), w.m_z_free, 1e-9 * (1 + w.m_W_sole.norm()));
+      if (w.f_W.z() < kMinLoad_N) continue;
+      const SoleWrench ref = constraintWrenchOnFoot(session.world(), foot);
+      // The independent wrench moved from the sole centre to the measured CoP.
+      const Eigen::Vector3d m_W_cop = ref.m_W_sole + (r.p_W_sole[foot] - w.p_W_cop).cross(ref.f_W);
+      const double tol = roundOff(ref.f_W, ref.m_W_sole);
+      EXPECT_NEAR(m_W_cop.x(), 0.0, tol) << r.time << " foot " << foot;
+      EXPECT_NEAR(m_W_cop.y(), 0.0, tol) << r.time << " foot " << foot;
+      EXPECT_NEAR(m_W_cop.z(), w.m_z_free, tol) << r.time << " foot " << foot;
+      // On the sole plane, inside the foot box's bottom face.
+      EXPECT_NEAR(w.p_W_cop.z(), r.p_W_sole[foot].z(), 1e-12) << r.time;
+      const int g = session.world().footGeoms()[foot];
+      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_W_geom(d->geom_xmat + 9 * g);
+      const Eigen::Vector3d p_geom_cop =
+          R_W_geom.transpose() * (w.p_W_cop - Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g));
+      EXPECT_LE(std::abs(p_geom_cop.x()), m->geom_size[3 * g] + kCopOutside_m) << r.time << " foot " << foot;
+      EXPECT_LE(std::abs(p_geom_cop.y()), m->geom_size[3 * g + 1] + kCopOutside_m) << r.time << " foot " << foot;
       ++checked;
     }
   }
