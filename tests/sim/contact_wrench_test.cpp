@@ -1,12 +1,14 @@
 // Identity 7 of controller-math.md §5 and the measurement of §6: in quiet stance the simulator's
 // contact wrenches carry the body's weight and agree with the controller's prediction; the
 // measured foot wrench, its centre of pressure and free moment agree with MuJoCo's own constraint
-// forces on the floating base.
+// forces on the floating base; in single support of the free dynamic walk the stance foot's
+// measured vertical moment is the one the controller predicts.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <vector>
 
 #include "experiment/config.hpp"
@@ -185,6 +187,84 @@ TEST(ContactWrench, FreeMomentIsTheMomentAboutTheCentreOfPressure) {
     }
   }
   EXPECT_GT(checked, 1000);
+}
+
+// Single support of the free dynamic walk, steady state (steps 3 … N−2): the stance foot's
+// measured vertical moment (after the physics step) is the controller's prediction for the
+// torque it applied (eq. 3, before the step), to 2 % RMS of the moment itself; and it is that
+// tick's prediction, not a neighbour's.
+TEST(ContactWrench, FreeDynamicWalkStanceMomentIsThePredictedOne) {
+  // 8 steps leave 4 steady-state single supports.
+  experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/dynamic.yaml",
+                                                     {"gait.steps=8", "control.foot_moment=free"});
+  experiment::WalkSession session(config);
+  const int steps = config.gait.steps;
+  // RMS of the difference as a fraction of the RMS measured moment (the review's bound).
+  constexpr double kRelativeRms = 0.02;
+  // One steady-state single-support tick: its step, stance m_z measured and predicted, N·m.
+  struct Sample {
+    int step;
+    double mz_meas_Nm, mz_pred_Nm;
+  };
+  std::vector<Sample> samples;
+  while (session.tick() == experiment::SessionStatus::Running) {
+    const experiment::TickRecord& r = session.record();
+    if (r.support == gait::Support::Double || r.step_index < 3 || r.step_index > steps - 2) continue;
+    const int stance = r.support == gait::Support::Left ? 0 : 1;
+    samples.push_back({r.step_index, r.wrench_meas[stance].m_W_sole.z(), r.wrench_pred[stance][5]});
+    // The controller's own single-support m_z is the same number as its wrench's.
+    EXPECT_DOUBLE_EQ(r.control->m_z_pred, samples.back().mz_pred_Nm) << r.time;
+  }
+  ASSERT_EQ(session.status(), experiment::SessionStatus::Finished) << session.reason();
+
+  // Sums over a set of ticks: squares of the measured m_z and of a difference (N²·m²), largest
+  // |difference| (N·m), ticks.
+  struct Sums {
+    double meas_sq = 0.0, diff_sq = 0.0, diff_max = 0.0;
+    int ticks = 0;
+    void add(double meas_Nm, double diff_Nm) {
+      meas_sq += meas_Nm * meas_Nm;
+      diff_sq += diff_Nm * diff_Nm;
+      diff_max = std::max(diff_max, std::abs(diff_Nm));
+      ++ticks;
+    }
+    double rmsMeas() const { return std::sqrt(meas_sq / ticks); }
+    double rmsDiff() const { return std::sqrt(diff_sq / ticks); }
+  };
+  // Measured − predicted per step and over all; and measured against the previous tick's
+  // prediction (a measurement one tick late) or the next tick's (one tick early), within a step.
+  std::map<int, Sums> per_step;
+  Sums all, late, early;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    per_step[s.step].add(s.mz_meas_Nm, s.mz_meas_Nm - s.mz_pred_Nm);
+    all.add(s.mz_meas_Nm, s.mz_meas_Nm - s.mz_pred_Nm);
+    if (i > 0 && samples[i - 1].step == s.step) {
+      late.add(s.mz_meas_Nm, s.mz_meas_Nm - samples[i - 1].mz_pred_Nm);
+      early.add(samples[i - 1].mz_meas_Nm, samples[i - 1].mz_meas_Nm - s.mz_pred_Nm);
+    }
+  }
+  // Every steady-state step has its whole single support (0.45 s at 1 ms, to a tick).
+  const int single_ticks = static_cast<int>(
+      std::lround(config.gait.half_period * (1.0 - config.gait.double_support_ratio) / config.sim.timestep));
+  ASSERT_EQ(static_cast<int>(per_step.size()), steps - 4);
+  for (const auto& [step, s] : per_step) {
+    EXPECT_NEAR(s.ticks, single_ticks, 1) << "step " << step;
+    std::printf("step %d: %d ticks, RMS m_z %.3f N m, RMS measured - predicted %.4f N m (%.2f %%), max %.4f N m\n", step,
+                s.ticks, s.rmsMeas(), s.rmsDiff(), 100.0 * s.rmsDiff() / s.rmsMeas(), s.diff_max);
+    EXPECT_LE(s.rmsDiff(), kRelativeRms * s.rmsMeas()) << "step " << step;
+  }
+  std::printf("steady state: RMS m_z %.3f N m, RMS measured - predicted %.4f N m (%.2f %%), max %.4f N m;\n"
+              "  against the previous tick's prediction %.4f N m, the next tick's %.4f N m\n",
+              all.rmsMeas(), all.rmsDiff(), 100.0 * all.rmsDiff() / all.rmsMeas(), all.diff_max, late.rmsDiff(),
+              early.rmsDiff());
+  EXPECT_LE(all.rmsDiff(), kRelativeRms * all.rmsMeas());
+  // m_z changes by ~0.17 N·m RMS per tick, under the 2 % bound (0.24 N·m): a one-tick lag would
+  // pass that bound but for the phase's first tick. The same-tick pairing must be clearly the best.
+  EXPECT_LT(all.rmsDiff(), 0.5 * std::min(late.rmsDiff(), early.rmsDiff()));
+  // The free walk does load the stance foot with a moment (README: RMS 11.8 N·m), so the
+  // comparison is not between two near-zero signals.
+  EXPECT_GT(all.rmsMeas(), 5.0);
 }
 
 }  // namespace
