@@ -334,25 +334,21 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   return d[a.size()][b.size()];
 }
 
-// The closest key or group name to `name` if it is close (<= 3 edits and <= 1/3 of its length).
+// The closest key or group name to `name` if it is close (closestMatch), else "".
 std::string suggestion(const std::string& name) {
-  std::vector<std::string> candidates;
+  // Names compared with `name`, and the key or group each one suggests.
+  std::vector<std::string> compared, suggested;
+  const bool bare = name.find('.') == std::string::npos;
   for (const Key& k : registry()) {
-    candidates.push_back(k.name);
-    if (std::find(candidates.begin(), candidates.end(), groupOf(k.name)) == candidates.end())
-      candidates.push_back(groupOf(k.name));
+    compared.push_back(k.name);
+    suggested.push_back(k.name);
+    // A bare leaf ("steps") is compared with the key's leaf too.
+    if (bare) compared.push_back(leafOf(k.name)), suggested.push_back(k.name);
+    if (std::find(suggested.begin(), suggested.end(), groupOf(k.name)) == suggested.end())
+      compared.push_back(groupOf(k.name)), suggested.push_back(groupOf(k.name));
   }
-  std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const std::string& c : candidates) {
-    std::size_t d = editDistance(name, c);
-    // A bare leaf ("steps") is compared with the candidate's leaf too.
-    if (name.find('.') == std::string::npos && c.find('.') != std::string::npos)
-      d = std::min(d, editDistance(name, leafOf(c)));
-    if (d < best_d) best_d = d, best = c;
-  }
-  const std::size_t limit = std::min<std::size_t>(3, std::max<std::size_t>(1, name.size() / 3));
-  return best_d <= limit ? best : "";
+  const std::optional<std::size_t> i = closestMatch(name, compared);
+  return i ? suggested[*i] : "";
 }
 
 // Throws "unknown key 'NAME' in WHERE (did you mean 'X'?)" or lists the known keys of the group.
@@ -636,6 +632,18 @@ bool operator==(const Config& a, const Config& b) {
   for (const Key& k : registry())
     if (k.access.get(a) != k.access.get(b)) return false;
   return true;
+}
+
+std::optional<std::size_t> closestMatch(std::string_view name,
+                                        const std::vector<std::string>& candidates) {
+  std::optional<std::size_t> best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const std::size_t d = editDistance(name, candidates[i]);
+    if (d < best_d) best_d = d, best = i;
+  }
+  const std::size_t limit = std::min<std::size_t>(3, std::max<std::size_t>(1, name.size() / 3));
+  return best_d <= limit ? best : std::nullopt;
 }
 
 std::string toString(FootMomentMode mode) { return std::get<std::string>(toValue(mode)); }

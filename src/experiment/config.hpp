@@ -2,8 +2,11 @@
 // YAML files hold nested maps (gait: {steps: 8}); `--set gait.steps=8` overrides a key.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/human_model.hpp"
@@ -126,6 +129,12 @@ void validateConfig(const Config& config);
 
 // True when every key has exactly the same value in a and b (no tolerance; every field is a key).
 bool operator==(const Config& a, const Config& b);
+
+// Index of the candidate nearest to `name` in edit distance (a swap of two neighbours is one
+// edit) when it is close: at most 3 edits and at most a third of name's length; the first wins a
+// tie, nothing when none is close. Every did-you-mean uses it (config keys, command-line options).
+std::optional<std::size_t> closestMatch(std::string_view name,
+                                        const std::vector<std::string>& candidates);
 
 // "free" | "zero" | "limit".
 std::string toString(FootMomentMode mode);

@@ -390,5 +390,14 @@ TEST(Config, FootMomentModeNames) {
   EXPECT_EQ(toString(FootMomentMode::Limit), "limit");
 }
 
+TEST(Config, ClosestMatchIsTheDidYouMean) {
+  const std::vector<std::string> options = {"--help", "--config", "--set", "--out"};
+  EXPECT_EQ(closestMatch("--conf", options), 1u);
+  EXPECT_EQ(closestMatch("--otu", options), 3u);  // a swap of neighbours is one edit
+  EXPECT_EQ(closestMatch("--zzzzzz", options), std::nullopt);
+  EXPECT_EQ(closestMatch("x", {}), std::nullopt);
+  EXPECT_EQ(closestMatch("ab", {"ax", "xb"}), 0u);  // the first wins a tie
+}
+
 }  // namespace
 }  // namespace armswing::experiment
