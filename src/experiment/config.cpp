@@ -455,8 +455,10 @@ void checkRelations(const Config& c, const Origins& origins) {
   }
 }
 
-// Splits "key=value" (spaces around either part ignored) and applies it without relation checks.
-void applyOne(Config& config, const std::string& key_equals_value, Origins& origins) {
+// Splits "key=value" (spaces around either part ignored) and applies it without relation checks;
+// `source` ("--set", "--vary gait.steps") names it in messages.
+void applyOne(Config& config, const std::string& key_equals_value, const std::string& source,
+              Origins& origins) {
   const auto trim = [](std::string s) {
     const auto first = s.find_first_not_of(" \t");
     const auto last = s.find_last_not_of(" \t");
@@ -464,13 +466,13 @@ void applyOne(Config& config, const std::string& key_equals_value, Origins& orig
   };
   const auto eq = key_equals_value.find('=');
   if (eq == std::string::npos)
-    throw ConfigError("--set '" + key_equals_value +
+    throw ConfigError(source + " '" + key_equals_value +
                       "': expected the form key=value, e.g. --set gait.steps=8");
   const std::string name = trim(key_equals_value.substr(0, eq));
   const std::string text = trim(key_equals_value.substr(eq + 1));
   const Key* k = findKey(name);
-  if (!k) failUnknownKey(name, "--set");
-  setKey(config, *k, text, "--set", origins);
+  if (!k) failUnknownKey(name, source);
+  setKey(config, *k, text, source, origins);
 }
 
 // "file:line" of a YAML node.
@@ -552,24 +554,27 @@ std::string readFile(const std::string& path) {
 }  // namespace
 
 Config parseConfig(const std::string& yaml_text, const std::string& source_name,
-                   const std::vector<std::string>& overrides) {
+                   const std::vector<std::string>& overrides,
+                   const std::vector<LabelledOverride>& labelled) {
   Config config;
   Origins origins;
   readText(yaml_text, source_name, config, origins);
-  for (const std::string& o : overrides) applyOne(config, o, origins);
+  for (const std::string& o : overrides) applyOne(config, o, "--set", origins);
+  for (const LabelledOverride& o : labelled) applyOne(config, o.key_equals_value, o.source, origins);
   checkRelations(config, origins);
   return config;
 }
 
-Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides) {
-  return parseConfig(yaml_path.empty() ? "" : readFile(yaml_path), yaml_path, overrides);
+Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides,
+                  const std::vector<LabelledOverride>& labelled) {
+  return parseConfig(yaml_path.empty() ? "" : readFile(yaml_path), yaml_path, overrides, labelled);
 }
 
 void applyOverride(Config& config, const std::string& key_equals_value) {
   Config updated = config;
   Origins origins;
   for (const Key& k : registry()) origins[k.name] = "current config";
-  applyOne(updated, key_equals_value, origins);
+  applyOne(updated, key_equals_value, "--set", origins);
   checkRelations(updated, origins);
   config = updated;
 }

@@ -101,15 +101,26 @@ struct Config {
   } control;
 };
 
+// A `key=value` override that messages name by its own source instead of "--set".
+struct LabelledOverride {
+  // "key=value", as for --set.
+  std::string key_equals_value;
+  // Where it came from in messages, e.g. "--vary ground.friction".
+  std::string source;
+};
+
 // Loads a YAML file (may be empty: "" means defaults only), then applies `key=value` overrides
-// in order. Throws ConfigError for a missing/unparsable file, an unknown key (with a "did you
-// mean"), a wrong type, an out-of-range value or an inconsistent combination.
-Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides);
+// (from --set) in order, then the labelled ones. Throws ConfigError for a missing/unparsable file,
+// an unknown key (with a "did you mean"), a wrong type, an out-of-range value or an inconsistent
+// combination.
+Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides,
+                  const std::vector<LabelledOverride>& labelled = {});
 
 // Reads a config from YAML text (as loadConfig does after reading the file), then applies the
 // overrides; `source_name` stands for the file in messages ("f.yaml:3"). Throws ConfigError.
 Config parseConfig(const std::string& yaml_text, const std::string& source_name,
-                   const std::vector<std::string>& overrides);
+                   const std::vector<std::string>& overrides,
+                   const std::vector<LabelledOverride>& labelled = {});
 
 // Applies one `key=value` override to `config` and re-validates; throws ConfigError.
 void applyOverride(Config& config, const std::string& key_equals_value);

@@ -156,7 +156,8 @@ nlohmann::json sweep(const std::string& config_path, const std::vector<std::stri
   for (const std::string& value : values) {
     std::vector<std::string> point_sets = sets;
     point_sets.push_back(vary_key + "=" + value);
-    loadConfig(config_path, point_sets);  // every point is valid before any walk runs
+    // Every point is valid before any walk runs; messages name the varied value "--vary KEY".
+    loadConfig(config_path, sets, {{point_sets.back(), "--vary " + vary_key}});
     BatchJob job{pointName(vary_key, value), {}, (fs::path(out_dir) / pointName(vary_key, value)).string()};
     if (!config_path.empty()) job.args = {"--config", config_path};
     for (const std::string& s : point_sets) job.args.insert(job.args.end(), {"--set", s});

@@ -51,6 +51,14 @@ void expectRejected(const std::string& set, const std::vector<std::string>& expe
   }
 }
 
+// Runs armswing with `args`; expects exit 2 and `text` in the output, which it returns.
+std::string expectBadInput(const std::string& args, const std::string& text) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(text), std::string::npos) << "'" << text << "' not in: " << r.output;
+  return r.output;
+}
+
 TEST(Cli, UnknownKeyGetsDidYouMean) { expectRejected("gait.stpes=8", {"gait.stpes", "did you mean 'gait.steps'"}); }
 
 TEST(Cli, WrongTypeNamesKeyValueAndType) { expectRejected("gait.steps=eight", {"gait.steps", "'eight'", "integer"}); }
@@ -125,6 +133,15 @@ TEST(Cli, ModelCommandWritesAModelMujocoLoads) {
   const Result bad = run("model --set body.height=3 --out " + xml.string());
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_FALSE(fs::exists(xml));
+}
+
+TEST(Cli, SweepBadVaryValueNamesTheVary) {
+  const fs::path out = tempOut("sweep");
+  const std::string output =
+      expectBadInput("sweep --config " + preset("static") + " --vary ground.friction=0.5,-2 --out " + out.string(),
+                     "ground.friction: value '-2' (from --vary ground.friction) is out of range");
+  EXPECT_EQ(output.find("--set"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -200,6 +200,23 @@ TEST(Config, ApplyOverride) {
   EXPECT_EQ(c.body.height_m, 1.75);
 }
 
+TEST(Config, LabelledOverrideNamesItsOwnSource) {
+  // A sweep's varied value is named as such, not as --set.
+  const std::string msg =
+      errorOf([] { loadConfig("", {"gait.steps=4"}, {{"ground.friction=-2", "--vary ground.friction"}}); });
+  expectContains(msg, {"ground.friction", "'-2'", "(from --vary ground.friction)", "(0, 5]"});
+  EXPECT_EQ(msg.find("--set"), std::string::npos) << msg;
+  expectContains(errorOf([] { loadConfig("", {}, {{"gait.stpes=4", "--vary gait.stpes"}}); }),
+                 {"unknown key 'gait.stpes' in --vary gait.stpes", "did you mean 'gait.steps'?"});
+  // Relation messages name it too, and it applies after the --set overrides.
+  expectContains(errorOf([] {
+                   loadConfig("", {"gait.step_length=0.35"}, {{"body.height=1.0", "--vary body.height"}});
+                 }),
+                 {"gait.step_length", "(from --set)", "body.height 1 m (from --vary body.height)"});
+  EXPECT_EQ(loadConfig("", {"gait.steps=4"}, {{"gait.steps=5", "--vary gait.steps"}}).gait.steps, 5);
+  EXPECT_EQ(parseConfig("", "none", {}, {{"gait.steps=6", "--vary gait.steps"}}).gait.steps, 6);
+}
+
 TEST(Config, BoundsInclusiveAndExclusive) {
   EXPECT_NO_THROW(loadConfig("", {"gait.steps=2"}));
   EXPECT_NO_THROW(loadConfig("", {"gait.steps=200"}));
