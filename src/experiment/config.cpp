@@ -518,6 +518,18 @@ void readMap(const YAML::Node& map, const std::string& prefix, const std::string
   }
 }
 
+// What a terse yaml-cpp error expected, in words ("" when its message says enough).
+std::string yamlHint(const YAML::Exception& e) {
+  const std::string line = std::to_string(e.mark.line + 1);
+  if (e.msg == YAML::ErrorMsg::END_OF_MAP)
+    return " (expected a key at the same indentation as the keys above it, or a deeper-indented "
+           "value — check the indentation of line " + line + ")";
+  if (e.msg == YAML::ErrorMsg::MAP_VALUE)
+    return " (expected one value after a key, not another 'key:' — check line " + line +
+           " for a second ':' or a key indented deeper than the keys above it)";
+  return "";
+}
+
 // Reads YAML `text` into `config`; `source` names the text ("file.yaml") in messages.
 void readText(const std::string& text, const std::string& source, Config& config,
               Origins& origins) {
@@ -527,7 +539,7 @@ void readText(const std::string& text, const std::string& source, Config& config
   } catch (const YAML::Exception& e) {
     throw ConfigError("config file '" + source + "' is not valid YAML: line " +
                       std::to_string(e.mark.line + 1) + ", column " +
-                      std::to_string(e.mark.column + 1) + ": " + e.msg);
+                      std::to_string(e.mark.column + 1) + ": " + e.msg + yamlHint(e));
   }
   if (doc.IsNull()) return;
   if (!doc.IsMap())

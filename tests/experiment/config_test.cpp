@@ -336,6 +336,18 @@ TEST(Config, ErrorYamlSyntax) {
   expectContains(errorOf([&] { loadConfig(file2, {}); }), {file2, "not valid YAML", "line 3"});
 }
 
+TEST(Config, ErrorYamlIndentationSaysWhatWasExpected) {
+  // A key indented less than the keys above it.
+  const std::string less = writeTemp("indent_less.yaml", "gait:\n  steps: 8\n type: static\n");
+  expectContains(errorOf([&] { loadConfig(less, {}); }),
+                 {less, "line 3", "end of map not found",
+                  "(expected a key at the same indentation as the keys above it", "check the indentation of line 3)"});
+  // A key indented deeper than the keys above it.
+  const std::string deeper = writeTemp("indent_deeper.yaml", "gait:\n  steps: 8\n    type: static\n");
+  expectContains(errorOf([&] { loadConfig(deeper, {}); }),
+                 {deeper, "illegal map value", "(expected one value after a key", "check line 3"});
+}
+
 TEST(Config, ErrorDuplicateKey) {
   const std::string file = writeTemp("dup.yaml", "gait:\n  steps: 8\n  steps: 9\n");
   expectContains(errorOf([&] { loadConfig(file, {}); }), {"gait.steps", "twice", file, "line 3"});
