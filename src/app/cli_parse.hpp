@@ -1,15 +1,78 @@
 // Command-line parsing shared by the executables (armswing, armswing_render, armswing_view):
-// CLI11's parse with the project's exit statuses.
+// CLI11's parse with the project's exit statuses; a parse error says what the user likely meant.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <optional>
+#include <string>
+#include <vector>
+
+#include "experiment/config.hpp"
 
 namespace armswing::app {
 
 // Exit status for bad input on the command line or in a config.
 inline constexpr int kExitBadInput = 2;
+
+// The program's name as typed, without its folder ("armswing").
+inline std::string programName(const CLI::App& app) {
+  const std::string& name = app.get_name();
+  return name.substr(name.rfind('/') + 1);
+}
+
+// " (did you mean 'X'?)" for the candidate nearest to `name`, "" when none is close.
+inline std::string didYouMean(const std::string& name, const std::vector<std::string>& candidates) {
+  const std::optional<std::size_t> i = experiment::closestMatch(name, candidates);
+  return i ? " (did you mean '" + candidates[*i] + "'?)" : "";
+}
+
+// The names of `app`'s subcommands (option groups, which CLI11 keeps as unnamed ones, left out).
+inline std::vector<std::string> subcommandNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (!sub->get_name().empty()) names.push_back(sub->get_name());
+  return names;
+}
+
+// Every spelling of `app`'s options: "--config", "-h", ...
+inline std::vector<std::string> optionNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : app.get_options()) {
+    for (const std::string& l : opt->get_lnames()) names.push_back("--" + l);
+    for (const std::string& s : opt->get_snames()) names.push_back("-" + s);
+  }
+  return names;
+}
+
+// `e`'s message, and what the user likely meant: an unknown subcommand is named with the real
+// ones listed; an unknown option gets the nearest option of the (sub)command it was given to, or
+// that command's options listed.
+inline std::string explainParseError(const CLI::App& app, const CLI::ParseError& e) {
+  const std::vector<std::string> left = app.remaining();
+  const auto word = std::find_if(left.begin(), left.end(), [](const std::string& a) { return !a.starts_with('-'); });
+  const std::vector<std::string> subs = subcommandNames(app);
+  if (!subs.empty() && app.get_subcommands().empty() && word != left.end())
+    return "unknown subcommand '" + *word + "'" + didYouMean(*word, subs) +
+           "; allowed: " + CLI::detail::join(subs, ", ");
+  if (dynamic_cast<const CLI::ExtrasError*>(&e) == nullptr) return e.what();
+  std::string msg = e.what();
+  std::string command = programName(app);
+  for (const CLI::App* at = &app; at != nullptr;
+       at = at->get_subcommands().empty() ? nullptr : at->get_subcommands().front()) {
+    if (at != &app) command += " " + at->get_name();
+    const std::vector<std::string> options = optionNames(*at);
+    for (const std::string& extra : at->remaining()) {
+      if (!extra.starts_with('-')) continue;
+      const std::string option = extra.substr(0, extra.find('='));
+      const std::string guess = didYouMean(option, options);
+      msg += "\n'" + option + "' is not an option of `" + command + "`" +
+             (guess.empty() ? "; allowed: " + CLI::detail::join(options, " ") : guess);
+    }
+  }
+  return msg;
+}
 
 // Parses argv into `app`. Returns the exit status to end with (0 after --help, kExitBadInput
 // after printing a parse error), or nothing when the program should go on.
@@ -21,7 +84,7 @@ inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv)
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    app.exit(CLI::ParseError(explainParseError(app, e), kExitBadInput));
     return kExitBadInput;
   }
   return std::nullopt;

@@ -144,4 +144,20 @@ TEST(Cli, SweepBadVaryValueNamesTheVary) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(Cli, UnknownSubcommandIsNamedWithTheRealOnes) {
+  const std::string output = expectBadInput(
+      "run --config x.yaml", "unknown subcommand 'run'; allowed: walk, model, reproduce, report, sweep, view");
+  EXPECT_EQ(output.find("A subcommand is required"), std::string::npos) << output;
+  expectBadInput("wlak", "unknown subcommand 'wlak' (did you mean 'walk'?)");
+}
+
+TEST(Cli, UnknownOptionGetsDidYouMean) {
+  expectBadInput("walk --conf x.yaml", "'--conf' is not an option of `armswing walk` (did you mean '--config'?)");
+  expectBadInput("sweep --vary gait.steps=3 --jbos=2",
+                 "'--jbos' is not an option of `armswing sweep` (did you mean '--jobs'?)");
+  // Far from every option: the subcommand's options are listed.
+  expectBadInput("model --frobnicate",
+                 "'--frobnicate' is not an option of `armswing model`; allowed: --help -h --set --out");
+}
+
 }  // namespace
