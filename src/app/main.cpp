@@ -1,9 +1,11 @@
 // The armswing command line.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -40,8 +42,20 @@ int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets
   return s.status == "finished" ? 0 : 1;
 }
 
-// `armswing model`: write the human MJCF.
+// `armswing model`: write the human MJCF. Only body.* keys shape the model; any other --set is
+// refused (ConfigError) rather than ignored.
 int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) {
+  for (const std::string& set : sets) {
+    std::string_view key(set);
+    key.remove_prefix(std::min(key.find_first_not_of(" \t"), key.size()));
+    key = key.substr(0, key.find('='));
+    if (key.starts_with("body.")) continue;
+    std::string body_keys;
+    for (const std::string& name : experiment::configKeyNames())
+      if (name.starts_with("body.")) body_keys += " " + name;
+    throw experiment::ConfigError("--set '" + set + "': key '" + std::string(key) +
+                                  "' does not shape the model; `model` takes only body.* keys:" + body_keys);
+  }
   const experiment::Config config = experiment::loadConfig("", sets);
   const model::HumanModel human = model::buildHumanModel(config.body);
   sim::loadModelFromString(human.mjcf);  // MuJoCo must accept it before it is written

@@ -135,6 +135,14 @@ TEST(Cli, ModelCommandWritesAModelMujocoLoads) {
   EXPECT_FALSE(fs::exists(xml));
 }
 
+TEST(Cli, ModelRefusesKeysOutsideBody) {
+  const fs::path xml = tempOut("model_gait").replace_extension(".xml");
+  const std::string output = expectBadInput("model --set body.height=1.80 --set gait.steps=3 --out " + xml.string(),
+                                            "key 'gait.steps' does not shape the model");
+  EXPECT_NE(output.find("`model` takes only body.* keys: body.height body.mass body.sex"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(xml));
+}
+
 TEST(Cli, SweepBadVaryValueNamesTheVary) {
   const fs::path out = tempOut("sweep");
   const std::string output =
