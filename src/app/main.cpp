@@ -59,16 +59,21 @@ int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) 
   const experiment::Config config = experiment::loadConfig("", sets);
   const model::HumanModel human = model::buildHumanModel(config.body);
   sim::loadModelFromString(human.mjcf);  // MuJoCo must accept it before it is written
+  // The error for a failed write of out_path, with the system's reason `err` (an errno value).
+  const auto cannotWrite = [&out_path](int err) {
+    return std::runtime_error("cannot write '" + out_path + "': " + std::strerror(err));
+  };
   const std::string tmp = out_path + ".partial";
   {
     std::ofstream f(tmp);
     f << human.mjcf;
     if (!f) {
+      const int err = errno;
       std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write '" + out_path + "'");
+      throw cannotWrite(err);
     }
   }
-  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) throw std::runtime_error("cannot write '" + out_path + "'");
+  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) throw cannotWrite(errno);
   std::printf("%s: %s %.2f m %.1f kg, %zu actuated joints\n", out_path.c_str(),
               std::string(model::toString(config.body.sex)).c_str(), config.body.height_m, config.body.mass_kg,
               human.joints.size());

@@ -143,6 +143,14 @@ TEST(Cli, ModelRefusesKeysOutsideBody) {
   EXPECT_FALSE(fs::exists(xml));
 }
 
+TEST(Cli, ModelUnwritableOutGivesTheSystemsReason) {
+  const fs::path xml = tempOut("no_such_dir") / "h.xml";
+  const Result r = run("model --out " + xml.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write '" + xml.string() + "': No such file or directory"), std::string::npos)
+      << r.output;
+}
+
 TEST(Cli, SweepBadVaryValueNamesTheVary) {
   const fs::path out = tempOut("sweep");
   const std::string output =
