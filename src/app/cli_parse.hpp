@@ -1,20 +1,31 @@
 // Command-line parsing shared by the executables (armswing, armswing_render, armswing_view):
-// CLI11's parse with the project's exit statuses; a parse error says what the user likely meant.
+// CLI11's parse with the project's exit statuses (a parse error says what the user likely meant),
+// and the catch chain that turns what a command throws into a message and an exit status.
 #pragma once
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "experiment/config.hpp"
+#include "experiment/interrupt.hpp"
 
 namespace armswing::app {
 
 // Exit status for bad input on the command line or in a config.
 inline constexpr int kExitBadInput = 2;
+
+// Exit status for a bug: an internal invariant broke (a std::logic_error that is not bad input).
+inline constexpr int kExitInternalError = 3;
+
+// Exit status after Ctrl-C (128 + SIGINT).
+inline constexpr int kExitInterrupted = 130;
 
 // The program's name as typed, without its folder ("armswing").
 inline std::string programName(const CLI::App& app) {
@@ -88,6 +99,32 @@ inline std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv)
     return kExitBadInput;
   }
   return std::nullopt;
+}
+
+// Runs `command` and returns its exit status. What it throws is printed on stderr after
+// "PROGRAM: " and ends the program with kExitInterrupted (Ctrl-C), kExitBadInput (ConfigError,
+// std::invalid_argument), kExitInternalError (any other std::logic_error: a bug, not the input)
+// or 1 (any other std::exception, e.g. a file that cannot be written).
+inline int runCommand(const std::string& program, const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const experiment::Interrupted&) {
+    std::fprintf(stderr, "\n%s: interrupted; finished run directories are kept, nothing half-written is left\n",
+                 program.c_str());
+    return kExitInterrupted;
+  } catch (const experiment::ConfigError& e) {
+    std::fprintf(stderr, "%s: config error: %s\n", program.c_str(), e.what());
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "%s: bad input: %s\n", program.c_str(), e.what());
+    return kExitBadInput;
+  } catch (const std::logic_error& e) {
+    std::fprintf(stderr, "%s: internal error (a bug, not your input): %s\n", program.c_str(), e.what());
+    return kExitInternalError;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+    return 1;
+  }
 }
 
 }  // namespace armswing::app

@@ -28,6 +28,8 @@ using namespace armswing;
 namespace {
 
 using armswing::app::kExitBadInput;
+using armswing::app::kExitInternalError;
+using armswing::app::kExitInterrupted;
 
 // `armswing walk`: one walk from a config.
 int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets, const std::string& out_dir) {
@@ -217,6 +219,10 @@ int main(int argc, char** argv) {
   CLI::App app{"armswing: whole-body controlled human walking in MuJoCo, and where arm swing comes from "
                "(Park 2008)"};
   app.require_subcommand(1);
+  app.footer("Exit status: 0 done, 1 a walk did not finish or a step failed (e.g. a file could not be written), " +
+             std::to_string(kExitBadInput) + " bad input (command line or config), " +
+             std::to_string(kExitInternalError) + " internal error (a bug, not your input: please report it), " +
+             std::to_string(kExitInterrupted) + " interrupted.");
 
   const std::string keys_help = "\nConfig keys (YAML nested maps, or --set key=value):\n" + experiment::configKeysHelp();
 
@@ -269,25 +275,13 @@ int main(int argc, char** argv) {
 
   if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
-  try {
+  return armswing::app::runCommand("armswing", [&] {
     if (*walk) return cmdWalk(config_path, sets, out_dir);
     if (*mdl) return cmdModel(sets, model_out);
     if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs, !no_report);
     if (*rpt) return cmdReport(report_dir, !report_no_video);
     if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
     if (*view) return cmdView(view->remaining());
-  } catch (const experiment::Interrupted&) {
-    std::fprintf(stderr, "\narmswing: interrupted; finished run directories are kept, nothing half-written is left\n");
-    return 130;
-  } catch (const experiment::ConfigError& e) {
-    std::fprintf(stderr, "armswing: config error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "armswing: bad input: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "armswing: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

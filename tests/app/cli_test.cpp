@@ -1,6 +1,8 @@
 // The command line as a user meets it: bad input stops with exit status 2 and a message naming
-// the key, the value and what is allowed, and leaves nothing in --out; `armswing model` writes
-// a model MuJoCo loads.
+// the key, the value and what is allowed, and leaves nothing in --out; a bug stops with 3;
+// `armswing model` writes a model MuJoCo loads.
+#include "app/cli_parse.hpp"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 #include <sys/wait.h>
@@ -8,11 +10,14 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
+namespace app = armswing::app;
+namespace experiment = armswing::experiment;
 
 // Output (stdout + stderr) and exit status of a shell command.
 struct Result {
@@ -174,6 +179,37 @@ TEST(Cli, UnknownOptionGetsDidYouMean) {
   // Far from every option: the subcommand's options are listed.
   expectBadInput("model --frobnicate",
                  "'--frobnicate' is not an option of `armswing model`; allowed: --help -h --set --out");
+}
+
+TEST(Cli, HelpNamesTheExitStatuses) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 bad input"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("3 internal error (a bug, not your input"), std::string::npos) << r.output;
+}
+
+// Exit status and stderr of app::runCommand running `command`.
+Result runCaught(const std::function<int()>& command) {
+  testing::internal::CaptureStderr();
+  const int status = app::runCommand("armswing", command);
+  return {testing::internal::GetCapturedStderr(), status};
+}
+
+TEST(Cli, LogicErrorIsAnInternalErrorNotBadInput) {
+  const Result bug = runCaught([]() -> int { throw std::logic_error("no joint elbow_x"); });
+  EXPECT_EQ(bug.status, app::kExitInternalError);
+  EXPECT_EQ(bug.status, 3);
+  EXPECT_EQ(bug.output, "armswing: internal error (a bug, not your input): no joint elbow_x\n");
+  EXPECT_EQ(runCaught([]() -> int { throw std::out_of_range("vector::at"); }).status, 3);
+  // std::invalid_argument is a std::logic_error too, but it is bad input.
+  const Result bad = runCaught([]() -> int { throw std::invalid_argument("--jobs -1"); });
+  EXPECT_EQ(bad.status, app::kExitBadInput);
+  EXPECT_EQ(bad.output, "armswing: bad input: --jobs -1\n");
+  EXPECT_EQ(runCaught([]() -> int { throw experiment::ConfigError("gait.steps"); }).status, 2);
+  EXPECT_EQ(runCaught([]() -> int { throw std::runtime_error("cannot write"); }).status, 1);
+  EXPECT_EQ(runCaught([]() -> int { throw experiment::Interrupted(); }).status, 130);
+  EXPECT_EQ(runCaught([] { return 1; }).status, 1);
+  EXPECT_EQ(runCaught([] { return 0; }).output, "");
 }
 
 }  // namespace
