@@ -17,23 +17,36 @@ if(glfw3_FOUND AND LODEPNG_INCLUDE_DIR AND LODEPNG_LIBRARY)
 
   add_executable(armswing_view view_main.cpp)
   target_link_libraries(armswing_view PRIVATE armswing_viz CLI11::CLI11)
-
-  find_program(XVFB_RUN xvfb-run)
-  if(BUILD_TESTING AND XVFB_RUN)
-    add_test(NAME Viz.Render
-             COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viz/render_test.sh ${CMAKE_SOURCE_DIR}
-                     $<TARGET_FILE:armswing> $<TARGET_FILE:armswing_render>)
-    set_tests_properties(Viz.Render PROPERTIES TIMEOUT 300)
-    add_test(NAME Viz.Viewer
-             COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viz/viewer_test.sh ${CMAKE_SOURCE_DIR}
-                     $<TARGET_FILE:armswing> $<TARGET_FILE:armswing_view>)
-    set_tests_properties(Viz.Viewer PROPERTIES TIMEOUT 300)
-  elseif(BUILD_TESTING)
-    message(STATUS "Viz.Render and Viz.Viewer tests skipped: xvfb-run not found (apt-get install xvfb xauth)")
-  endif()
 else()
-  message(STATUS "armswing_render and armswing_view skipped: needs GLFW 3.3 and lodepng (apt-get install libglfw3-dev liblodepng-dev)")
+  string(CONCAT _armswing_viz_skip "armswing_render and armswing_view not built: they need GLFW 3.3 and lodepng "
+                "(apt-get install libglfw3-dev liblodepng-dev, rerun cmake)")
+  message(STATUS "${_armswing_viz_skip}")
 endif()
+
+# Viz.Render and Viz.Viewer are always registered; without their tools they report skipped (77)
+# and print why, rather than vanish from the test list.
+if(BUILD_TESTING)
+  find_program(XVFB_RUN xvfb-run)
+  if(NOT XVFB_RUN AND NOT _armswing_viz_skip)
+    set(_armswing_viz_skip "xvfb-run not found (apt-get install xvfb xauth, rerun cmake)")
+    message(STATUS "Viz.Render and Viz.Viewer will report skipped: ${_armswing_viz_skip}")
+  endif()
+  # Registers test NAME: tests/viz/SCRIPT run on armswing and TARGET, or a stand-in that prints
+  # _armswing_viz_skip and exits 77 when that is set.
+  function(armswing_viz_test name script target)
+    if(_armswing_viz_skip)
+      add_test(NAME ${name} COMMAND bash -c "echo '${name}: SKIP: ${_armswing_viz_skip}'; exit 77")
+    else()
+      add_test(NAME ${name}
+               COMMAND bash ${CMAKE_SOURCE_DIR}/tests/viz/${script} ${CMAKE_SOURCE_DIR}
+                       $<TARGET_FILE:armswing> $<TARGET_FILE:${target}>)
+    endif()
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endfunction()
+  armswing_viz_test(Viz.Render render_test.sh armswing_render)
+  armswing_viz_test(Viz.Viewer viewer_test.sh armswing_view)
+endif()
+unset(_armswing_viz_skip)
 
 # The plotting part and the report page (Python), maintained separately.
 include("${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake")

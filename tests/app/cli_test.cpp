@@ -124,20 +124,26 @@ TEST(Cli, ModelCommandWritesAModelMujocoLoads) {
   EXPECT_EQ(m->nu, 26);
   EXPECT_EQ(m->nv, 32);
   mj_deleteModel(m);
-  // MuJoCo's own tool (libmujoco-samples) loads and steps it.
-  const std::string testspeed = "/usr/bin/mujoco-testspeed";
-  if (fs::exists(testspeed)) {
-    std::FILE* pipe = ::popen((testspeed + " " + xml.string() + " 200 1 2>&1").c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    EXPECT_EQ(::pclose(pipe), 0) << out;
-    EXPECT_NE(out.find("Degrees of freedom   : 32"), std::string::npos) << out;
-  }
   fs::remove(xml);
   const Result bad = run("model --set body.height=3 --out " + xml.string());
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_FALSE(fs::exists(xml));
+}
+
+TEST(Cli, MujocoTestspeedStepsTheModel) {
+  // MuJoCo's own tool (libmujoco-samples) loads and steps it.
+  const std::string testspeed = "/usr/bin/mujoco-testspeed";
+  if (!fs::exists(testspeed)) GTEST_SKIP() << testspeed << " not found (apt-get install libmujoco-samples)";
+  const fs::path xml = tempOut("testspeed").replace_extension(".xml");
+  const Result r = run("model --set body.height=1.80 --set body.sex=female --out " + xml.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::FILE* pipe = ::popen((testspeed + " " + xml.string() + " 200 1 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  EXPECT_EQ(::pclose(pipe), 0) << out;
+  EXPECT_NE(out.find("Degrees of freedom   : 32"), std::string::npos) << out;
+  fs::remove(xml);
 }
 
 TEST(Cli, ModelRefusesKeysOutsideBody) {
