@@ -1,9 +1,11 @@
 // The armswing command line.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -26,6 +28,8 @@ using namespace armswing;
 namespace {
 
 using armswing::app::kExitBadInput;
+using armswing::app::kExitInternalError;
+using armswing::app::kExitInterrupted;
 
 // `armswing walk`: one walk from a config.
 int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets, const std::string& out_dir,
@@ -42,21 +46,38 @@ int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets
   return s.status == "finished" ? 0 : 1;
 }
 
-// `armswing model`: write the human MJCF.
+// `armswing model`: write the human MJCF. Only body.* keys shape the model; any other --set is
+// refused (ConfigError) rather than ignored.
 int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) {
+  for (const std::string& set : sets) {
+    std::string_view key(set);
+    key.remove_prefix(std::min(key.find_first_not_of(" \t"), key.size()));
+    key = key.substr(0, key.find('='));
+    if (key.starts_with("body.")) continue;
+    std::string body_keys;
+    for (const std::string& name : experiment::configKeyNames())
+      if (name.starts_with("body.")) body_keys += " " + name;
+    throw experiment::ConfigError("--set '" + set + "': key '" + std::string(key) +
+                                  "' does not shape the model; `model` takes only body.* keys:" + body_keys);
+  }
   const experiment::Config config = experiment::loadConfig("", sets);
   const model::HumanModel human = model::buildHumanModel(config.body);
   sim::loadModelFromString(human.mjcf);  // MuJoCo must accept it before it is written
+  // The error for a failed write of out_path, with the system's reason `err` (an errno value).
+  const auto cannotWrite = [&out_path](int err) {
+    return std::runtime_error("cannot write '" + out_path + "': " + std::strerror(err));
+  };
   const std::string tmp = out_path + ".partial";
   {
     std::ofstream f(tmp);
     f << human.mjcf;
     if (!f) {
+      const int err = errno;
       std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write '" + out_path + "'");
+      throw cannotWrite(err);
     }
   }
-  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) throw std::runtime_error("cannot write '" + out_path + "'");
+  if (std::rename(tmp.c_str(), out_path.c_str()) != 0) throw cannotWrite(errno);
   std::printf("%s: %s %.2f m %.1f kg, %zu actuated joints\n", out_path.c_str(),
               std::string(model::toString(config.body.sex)).c_str(), config.body.height_m, config.body.mass_kg,
               human.joints.size());
@@ -224,6 +245,11 @@ int main(int argc, char** argv) {
   CLI::App app{"armswing: whole-body controlled human walking in MuJoCo, and where arm swing comes from "
                "(Park 2008)"};
   app.require_subcommand(1);
+  app.footer("Exit status: 0 done, 1 a walk did not finish, its plan is infeasible, a reproduce claim failed, or a "
+             "step failed (e.g. a file could not be written; a sweep point that falls is data: exit 0), " +
+             std::to_string(kExitBadInput) + " bad input (command line or config), " +
+             std::to_string(kExitInternalError) + " internal error (a bug, not your input: please report it), " +
+             std::to_string(kExitInterrupted) + " interrupted.");
 
   const std::string keys_help = "\nConfig keys (YAML nested maps, or --set key=value):\n" + experiment::configKeysHelp();
 
@@ -283,25 +309,13 @@ int main(int argc, char** argv) {
 
   if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
-  try {
+  return armswing::app::runCommand("armswing", [&] {
     if (*walk) return cmdWalk(config_path, sets, out_dir, force);
     if (*mdl) return cmdModel(sets, model_out);
     if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs, !no_report);
     if (*rpt) return cmdReport(report_dir, !report_no_video);
     if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
     if (*view) return cmdView(view->remaining());
-  } catch (const experiment::Interrupted&) {
-    std::fprintf(stderr, "\narmswing: interrupted; finished run directories are kept, nothing half-written is left\n");
-    return 130;
-  } catch (const experiment::ConfigError& e) {
-    std::fprintf(stderr, "armswing: config error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "armswing: bad input: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "armswing: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

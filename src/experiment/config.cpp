@@ -334,25 +334,21 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   return d[a.size()][b.size()];
 }
 
-// The closest key or group name to `name` if it is close (<= 3 edits and <= 1/3 of its length).
+// The closest key or group name to `name` if it is close (closestMatch), else "".
 std::string suggestion(const std::string& name) {
-  std::vector<std::string> candidates;
+  // Names compared with `name`, and the key or group each one suggests.
+  std::vector<std::string> compared, suggested;
+  const bool bare = name.find('.') == std::string::npos;
   for (const Key& k : registry()) {
-    candidates.push_back(k.name);
-    if (std::find(candidates.begin(), candidates.end(), groupOf(k.name)) == candidates.end())
-      candidates.push_back(groupOf(k.name));
+    compared.push_back(k.name);
+    suggested.push_back(k.name);
+    // A bare leaf ("steps") is compared with the key's leaf too.
+    if (bare) compared.push_back(leafOf(k.name)), suggested.push_back(k.name);
+    if (std::find(suggested.begin(), suggested.end(), groupOf(k.name)) == suggested.end())
+      compared.push_back(groupOf(k.name)), suggested.push_back(groupOf(k.name));
   }
-  std::string best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const std::string& c : candidates) {
-    std::size_t d = editDistance(name, c);
-    // A bare leaf ("steps") is compared with the candidate's leaf too.
-    if (name.find('.') == std::string::npos && c.find('.') != std::string::npos)
-      d = std::min(d, editDistance(name, leafOf(c)));
-    if (d < best_d) best_d = d, best = c;
-  }
-  const std::size_t limit = std::min<std::size_t>(3, std::max<std::size_t>(1, name.size() / 3));
-  return best_d <= limit ? best : "";
+  const std::optional<std::size_t> i = closestMatch(name, compared);
+  return i ? suggested[*i] : "";
 }
 
 // Throws "unknown key 'NAME' in WHERE (did you mean 'X'?)" or lists the known keys of the group.
@@ -459,8 +455,10 @@ void checkRelations(const Config& c, const Origins& origins) {
   }
 }
 
-// Splits "key=value" (spaces around either part ignored) and applies it without relation checks.
-void applyOne(Config& config, const std::string& key_equals_value, Origins& origins) {
+// Splits "key=value" (spaces around either part ignored) and applies it without relation checks;
+// `source` ("--set", "--vary gait.steps") names it in messages.
+void applyOne(Config& config, const std::string& key_equals_value, const std::string& source,
+              Origins& origins) {
   const auto trim = [](std::string s) {
     const auto first = s.find_first_not_of(" \t");
     const auto last = s.find_last_not_of(" \t");
@@ -468,13 +466,13 @@ void applyOne(Config& config, const std::string& key_equals_value, Origins& orig
   };
   const auto eq = key_equals_value.find('=');
   if (eq == std::string::npos)
-    throw ConfigError("--set '" + key_equals_value +
+    throw ConfigError(source + " '" + key_equals_value +
                       "': expected the form key=value, e.g. --set gait.steps=8");
   const std::string name = trim(key_equals_value.substr(0, eq));
   const std::string text = trim(key_equals_value.substr(eq + 1));
   const Key* k = findKey(name);
-  if (!k) failUnknownKey(name, "--set");
-  setKey(config, *k, text, "--set", origins);
+  if (!k) failUnknownKey(name, source);
+  setKey(config, *k, text, source, origins);
 }
 
 // "file:line" of a YAML node.
@@ -520,6 +518,18 @@ void readMap(const YAML::Node& map, const std::string& prefix, const std::string
   }
 }
 
+// What a terse yaml-cpp error expected, in words ("" when its message says enough).
+std::string yamlHint(const YAML::Exception& e) {
+  const std::string line = std::to_string(e.mark.line + 1);
+  if (e.msg == YAML::ErrorMsg::END_OF_MAP)
+    return " (expected a key at the same indentation as the keys above it, or a deeper-indented "
+           "value — check the indentation of line " + line + ")";
+  if (e.msg == YAML::ErrorMsg::MAP_VALUE)
+    return " (expected one value after a key, not another 'key:' — check line " + line +
+           " for a second ':' or a key indented deeper than the keys above it)";
+  return "";
+}
+
 // Reads YAML `text` into `config`; `source` names the text ("file.yaml") in messages.
 void readText(const std::string& text, const std::string& source, Config& config,
               Origins& origins) {
@@ -529,7 +539,7 @@ void readText(const std::string& text, const std::string& source, Config& config
   } catch (const YAML::Exception& e) {
     throw ConfigError("config file '" + source + "' is not valid YAML: line " +
                       std::to_string(e.mark.line + 1) + ", column " +
-                      std::to_string(e.mark.column + 1) + ": " + e.msg);
+                      std::to_string(e.mark.column + 1) + ": " + e.msg + yamlHint(e));
   }
   if (doc.IsNull()) return;
   if (!doc.IsMap())
@@ -556,24 +566,27 @@ std::string readFile(const std::string& path) {
 }  // namespace
 
 Config parseConfig(const std::string& yaml_text, const std::string& source_name,
-                   const std::vector<std::string>& overrides) {
+                   const std::vector<std::string>& overrides,
+                   const std::vector<LabelledOverride>& labelled) {
   Config config;
   Origins origins;
   readText(yaml_text, source_name, config, origins);
-  for (const std::string& o : overrides) applyOne(config, o, origins);
+  for (const std::string& o : overrides) applyOne(config, o, "--set", origins);
+  for (const LabelledOverride& o : labelled) applyOne(config, o.key_equals_value, o.source, origins);
   checkRelations(config, origins);
   return config;
 }
 
-Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides) {
-  return parseConfig(yaml_path.empty() ? "" : readFile(yaml_path), yaml_path, overrides);
+Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides,
+                  const std::vector<LabelledOverride>& labelled) {
+  return parseConfig(yaml_path.empty() ? "" : readFile(yaml_path), yaml_path, overrides, labelled);
 }
 
 void applyOverride(Config& config, const std::string& key_equals_value) {
   Config updated = config;
   Origins origins;
   for (const Key& k : registry()) origins[k.name] = "current config";
-  applyOne(updated, key_equals_value, origins);
+  applyOne(updated, key_equals_value, "--set", origins);
   checkRelations(updated, origins);
   config = updated;
 }
@@ -636,6 +649,18 @@ bool operator==(const Config& a, const Config& b) {
   for (const Key& k : registry())
     if (k.access.get(a) != k.access.get(b)) return false;
   return true;
+}
+
+std::optional<std::size_t> closestMatch(std::string_view name,
+                                        const std::vector<std::string>& candidates) {
+  std::optional<std::size_t> best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const std::size_t d = editDistance(name, candidates[i]);
+    if (d < best_d) best_d = d, best = i;
+  }
+  const std::size_t limit = std::min<std::size_t>(3, std::max<std::size_t>(1, name.size() / 3));
+  return best_d <= limit ? best : std::nullopt;
 }
 
 std::string toString(FootMomentMode mode) { return std::get<std::string>(toValue(mode)); }

@@ -2,8 +2,11 @@
 // YAML files hold nested maps (gait: {steps: 8}); `--set gait.steps=8` overrides a key.
 #pragma once
 
+#include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "model/human_model.hpp"
@@ -98,15 +101,26 @@ struct Config {
   } control;
 };
 
+// A `key=value` override that messages name by its own source instead of "--set".
+struct LabelledOverride {
+  // "key=value", as for --set.
+  std::string key_equals_value;
+  // Where it came from in messages, e.g. "--vary ground.friction".
+  std::string source;
+};
+
 // Loads a YAML file (may be empty: "" means defaults only), then applies `key=value` overrides
-// in order. Throws ConfigError for a missing/unparsable file, an unknown key (with a "did you
-// mean"), a wrong type, an out-of-range value or an inconsistent combination.
-Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides);
+// (from --set) in order, then the labelled ones. Throws ConfigError for a missing/unparsable file,
+// an unknown key (with a "did you mean"), a wrong type, an out-of-range value or an inconsistent
+// combination.
+Config loadConfig(const std::string& yaml_path, const std::vector<std::string>& overrides,
+                  const std::vector<LabelledOverride>& labelled = {});
 
 // Reads a config from YAML text (as loadConfig does after reading the file), then applies the
 // overrides; `source_name` stands for the file in messages ("f.yaml:3"). Throws ConfigError.
 Config parseConfig(const std::string& yaml_text, const std::string& source_name,
-                   const std::vector<std::string>& overrides);
+                   const std::vector<std::string>& overrides,
+                   const std::vector<LabelledOverride>& labelled = {});
 
 // Applies one `key=value` override to `config` and re-validates; throws ConfigError.
 void applyOverride(Config& config, const std::string& key_equals_value);
@@ -126,6 +140,12 @@ void validateConfig(const Config& config);
 
 // True when every key has exactly the same value in a and b (no tolerance; every field is a key).
 bool operator==(const Config& a, const Config& b);
+
+// Index of the candidate nearest to `name` in edit distance (a swap of two neighbours is one
+// edit) when it is close: at most 3 edits and at most a third of name's length; the first wins a
+// tie, nothing when none is close. Every did-you-mean uses it (config keys, command-line options).
+std::optional<std::size_t> closestMatch(std::string_view name,
+                                        const std::vector<std::string>& candidates);
 
 // "free" | "zero" | "limit".
 std::string toString(FootMomentMode mode);

@@ -1,6 +1,8 @@
 // The command line as a user meets it: bad input stops with exit status 2 and a message naming
-// the key, the value and what is allowed, and leaves nothing in --out; `armswing model` writes
-// a model MuJoCo loads.
+// the key, the value and what is allowed, and leaves nothing in --out; a bug stops with 3;
+// `armswing model` writes a model MuJoCo loads.
+#include "app/cli_parse.hpp"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 #include <sys/wait.h>
@@ -8,11 +10,14 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
+namespace app = armswing::app;
+namespace experiment = armswing::experiment;
 
 // Output (stdout + stderr) and exit status of a shell command.
 struct Result {
@@ -49,6 +54,14 @@ void expectRejected(const std::string& set, const std::vector<std::string>& expe
   for (const auto& entry : fs::directory_iterator(out.parent_path())) {
     EXPECT_NE(entry.path().filename().string().rfind(staging_prefix, 0), 0u);
   }
+}
+
+// Runs armswing with `args`; expects exit 2 and `text` in the output, which it returns.
+std::string expectBadInput(const std::string& args, const std::string& text) {
+  const Result r = run(args);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(text), std::string::npos) << "'" << text << "' not in: " << r.output;
+  return r.output;
 }
 
 TEST(Cli, UnknownKeyGetsDidYouMean) { expectRejected("gait.stpes=8", {"gait.stpes", "did you mean 'gait.steps'"}); }
@@ -111,20 +124,98 @@ TEST(Cli, ModelCommandWritesAModelMujocoLoads) {
   EXPECT_EQ(m->nu, 26);
   EXPECT_EQ(m->nv, 32);
   mj_deleteModel(m);
-  // MuJoCo's own tool (libmujoco-samples) loads and steps it.
-  const std::string testspeed = "/usr/bin/mujoco-testspeed";
-  if (fs::exists(testspeed)) {
-    std::FILE* pipe = ::popen((testspeed + " " + xml.string() + " 200 1 2>&1").c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    EXPECT_EQ(::pclose(pipe), 0) << out;
-    EXPECT_NE(out.find("Degrees of freedom   : 32"), std::string::npos) << out;
-  }
   fs::remove(xml);
   const Result bad = run("model --set body.height=3 --out " + xml.string());
   EXPECT_EQ(bad.status, 2) << bad.output;
   EXPECT_FALSE(fs::exists(xml));
+}
+
+TEST(Cli, MujocoTestspeedStepsTheModel) {
+  // MuJoCo's own tool (libmujoco-samples) loads and steps it.
+  const std::string testspeed = "/usr/bin/mujoco-testspeed";
+  if (!fs::exists(testspeed)) GTEST_SKIP() << testspeed << " not found (apt-get install libmujoco-samples)";
+  const fs::path xml = tempOut("testspeed").replace_extension(".xml");
+  const Result r = run("model --set body.height=1.80 --set body.sex=female --out " + xml.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::FILE* pipe = ::popen((testspeed + " " + xml.string() + " 200 1 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  EXPECT_EQ(::pclose(pipe), 0) << out;
+  EXPECT_NE(out.find("Degrees of freedom   : 32"), std::string::npos) << out;
+  fs::remove(xml);
+}
+
+TEST(Cli, ModelRefusesKeysOutsideBody) {
+  const fs::path xml = tempOut("model_gait").replace_extension(".xml");
+  const std::string output = expectBadInput("model --set body.height=1.80 --set gait.steps=3 --out " + xml.string(),
+                                            "key 'gait.steps' does not shape the model");
+  EXPECT_NE(output.find("`model` takes only body.* keys: body.height body.mass body.sex"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(xml));
+}
+
+TEST(Cli, ModelUnwritableOutGivesTheSystemsReason) {
+  const fs::path xml = tempOut("no_such_dir") / "h.xml";
+  const Result r = run("model --out " + xml.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write '" + xml.string() + "': No such file or directory"), std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, SweepBadVaryValueNamesTheVary) {
+  const fs::path out = tempOut("sweep");
+  const std::string output =
+      expectBadInput("sweep --config " + preset("static") + " --vary ground.friction=0.5,-2 --out " + out.string(),
+                     "ground.friction: value '-2' (from --vary ground.friction) is out of range");
+  EXPECT_EQ(output.find("--set"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, UnknownSubcommandIsNamedWithTheRealOnes) {
+  const std::string output = expectBadInput(
+      "run --config x.yaml", "unknown subcommand 'run'; allowed: walk, model, reproduce, report, sweep, view");
+  EXPECT_EQ(output.find("A subcommand is required"), std::string::npos) << output;
+  expectBadInput("wlak", "unknown subcommand 'wlak' (did you mean 'walk'?)");
+}
+
+TEST(Cli, UnknownOptionGetsDidYouMean) {
+  expectBadInput("walk --conf x.yaml", "'--conf' is not an option of `armswing walk` (did you mean '--config'?)");
+  expectBadInput("sweep --vary gait.steps=3 --jbos=2",
+                 "'--jbos' is not an option of `armswing sweep` (did you mean '--jobs'?)");
+  // Far from every option: the subcommand's options are listed.
+  expectBadInput("model --frobnicate",
+                 "'--frobnicate' is not an option of `armswing model`; allowed: --help -h --set --out");
+}
+
+TEST(Cli, HelpNamesTheExitStatuses) {
+  const Result r = run("--help");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("2 bad input"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("3 internal error (a bug, not your input"), std::string::npos) << r.output;
+}
+
+// Exit status and stderr of app::runCommand running `command`.
+Result runCaught(const std::function<int()>& command) {
+  testing::internal::CaptureStderr();
+  const int status = app::runCommand("armswing", command);
+  return {testing::internal::GetCapturedStderr(), status};
+}
+
+TEST(Cli, LogicErrorIsAnInternalErrorNotBadInput) {
+  const Result bug = runCaught([]() -> int { throw std::logic_error("no joint elbow_x"); });
+  EXPECT_EQ(bug.status, app::kExitInternalError);
+  EXPECT_EQ(bug.status, 3);
+  EXPECT_EQ(bug.output, "armswing: internal error (a bug, not your input): no joint elbow_x\n");
+  EXPECT_EQ(runCaught([]() -> int { throw std::out_of_range("vector::at"); }).status, 3);
+  // std::invalid_argument is a std::logic_error too, but it is bad input.
+  const Result bad = runCaught([]() -> int { throw std::invalid_argument("--jobs -1"); });
+  EXPECT_EQ(bad.status, app::kExitBadInput);
+  EXPECT_EQ(bad.output, "armswing: bad input: --jobs -1\n");
+  EXPECT_EQ(runCaught([]() -> int { throw experiment::ConfigError("gait.steps"); }).status, 2);
+  EXPECT_EQ(runCaught([]() -> int { throw std::runtime_error("cannot write"); }).status, 1);
+  EXPECT_EQ(runCaught([]() -> int { throw experiment::Interrupted(); }).status, 130);
+  EXPECT_EQ(runCaught([] { return 1; }).status, 1);
+  EXPECT_EQ(runCaught([] { return 0; }).output, "");
 }
 
 }  // namespace

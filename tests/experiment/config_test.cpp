@@ -200,6 +200,23 @@ TEST(Config, ApplyOverride) {
   EXPECT_EQ(c.body.height_m, 1.75);
 }
 
+TEST(Config, LabelledOverrideNamesItsOwnSource) {
+  // A sweep's varied value is named as such, not as --set.
+  const std::string msg =
+      errorOf([] { loadConfig("", {"gait.steps=4"}, {{"ground.friction=-2", "--vary ground.friction"}}); });
+  expectContains(msg, {"ground.friction", "'-2'", "(from --vary ground.friction)", "(0, 5]"});
+  EXPECT_EQ(msg.find("--set"), std::string::npos) << msg;
+  expectContains(errorOf([] { loadConfig("", {}, {{"gait.stpes=4", "--vary gait.stpes"}}); }),
+                 {"unknown key 'gait.stpes' in --vary gait.stpes", "did you mean 'gait.steps'?"});
+  // Relation messages name it too, and it applies after the --set overrides.
+  expectContains(errorOf([] {
+                   loadConfig("", {"gait.step_length=0.35"}, {{"body.height=1.0", "--vary body.height"}});
+                 }),
+                 {"gait.step_length", "(from --set)", "body.height 1 m (from --vary body.height)"});
+  EXPECT_EQ(loadConfig("", {"gait.steps=4"}, {{"gait.steps=5", "--vary gait.steps"}}).gait.steps, 5);
+  EXPECT_EQ(parseConfig("", "none", {}, {{"gait.steps=6", "--vary gait.steps"}}).gait.steps, 6);
+}
+
 TEST(Config, BoundsInclusiveAndExclusive) {
   EXPECT_NO_THROW(loadConfig("", {"gait.steps=2"}));
   EXPECT_NO_THROW(loadConfig("", {"gait.steps=200"}));
@@ -319,6 +336,18 @@ TEST(Config, ErrorYamlSyntax) {
   expectContains(errorOf([&] { loadConfig(file2, {}); }), {file2, "not valid YAML", "line 3"});
 }
 
+TEST(Config, ErrorYamlIndentationSaysWhatWasExpected) {
+  // A key indented less than the keys above it.
+  const std::string less = writeTemp("indent_less.yaml", "gait:\n  steps: 8\n type: static\n");
+  expectContains(errorOf([&] { loadConfig(less, {}); }),
+                 {less, "line 3", "end of map not found",
+                  "(expected a key at the same indentation as the keys above it", "check the indentation of line 3)"});
+  // A key indented deeper than the keys above it.
+  const std::string deeper = writeTemp("indent_deeper.yaml", "gait:\n  steps: 8\n    type: static\n");
+  expectContains(errorOf([&] { loadConfig(deeper, {}); }),
+                 {deeper, "illegal map value", "(expected one value after a key", "check line 3"});
+}
+
 TEST(Config, ErrorDuplicateKey) {
   const std::string file = writeTemp("dup.yaml", "gait:\n  steps: 8\n  steps: 9\n");
   expectContains(errorOf([&] { loadConfig(file, {}); }), {"gait.steps", "twice", file, "line 3"});
@@ -388,6 +417,15 @@ TEST(Config, FootMomentModeNames) {
   EXPECT_EQ(toString(FootMomentMode::Free), "free");
   EXPECT_EQ(toString(FootMomentMode::Zero), "zero");
   EXPECT_EQ(toString(FootMomentMode::Limit), "limit");
+}
+
+TEST(Config, ClosestMatchIsTheDidYouMean) {
+  const std::vector<std::string> options = {"--help", "--config", "--set", "--out"};
+  EXPECT_EQ(closestMatch("--conf", options), 1u);
+  EXPECT_EQ(closestMatch("--otu", options), 3u);  // a swap of neighbours is one edit
+  EXPECT_EQ(closestMatch("--zzzzzz", options), std::nullopt);
+  EXPECT_EQ(closestMatch("x", {}), std::nullopt);
+  EXPECT_EQ(closestMatch("ab", {"ax", "xb"}), 0u);  // the first wins a tie
 }
 
 }  // namespace
