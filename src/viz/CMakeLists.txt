@@ -45,9 +45,14 @@ if(BUILD_TESTING)
   endfunction()
   armswing_viz_test(Viz.Render render_test.sh armswing_render)
   armswing_viz_test(Viz.Viewer viewer_test.sh armswing_view)
+  # Viz.Report: src/viz/report.py writes one HTML page for a shortened `armswing reproduce` run
+  # (figures from plots.py, snapshots and one video from armswing_render) and headless Chromium
+  # checks it (tests/viz/report_test.sh, which itself exits 77 without chromium, xvfb-run or a
+  # Python 3 with matplotlib).
+  armswing_viz_test(Viz.Report report_test.sh armswing_render)
+  set_tests_properties(Viz.Report PROPERTIES TIMEOUT 400)
 endif()
 unset(_armswing_viz_skip)
 
-# The plotting part and the report page (Python), maintained separately.
+# The plotting part (Python), maintained separately.
 include("${CMAKE_CURRENT_SOURCE_DIR}/plots.cmake")
-include("${CMAKE_CURRENT_SOURCE_DIR}/report.cmake")
