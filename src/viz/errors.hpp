@@ -6,10 +6,11 @@
 
 namespace armswing::viz {
 
-// Bad input: a missing or malformed run directory or file, a bad option value (the CLI exits 2).
-class InputError : public std::runtime_error {
+// Bad input: a missing or malformed run directory or file, a bad option value (the CLI exits 2,
+// as for every std::invalid_argument: app::runCommand).
+class InputError : public std::invalid_argument {
  public:
-  using std::runtime_error::runtime_error;
+  using std::invalid_argument::invalid_argument;
 };
 
 // The rendering environment failed: no display, no OpenGL, ffmpeg missing or failing (exit 1).

@@ -14,7 +14,6 @@ using namespace armswing;
 
 namespace {
 
-using armswing::app::kExitBadInput;
 
 // Seconds since `start`.
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -68,7 +67,7 @@ int main(int argc, char** argv) {
   if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
   const auto start = std::chrono::steady_clock::now();
-  try {
+  return armswing::app::runCommand("armswing_render", [&] {
     if (*snap) {
       const std::string path = out.empty() ? inRunDir(run_dir, "snapshots.png") : out;
       const viz::SupportPhase s = viz::renderSnapshots(run_dir, path, width, height);
@@ -85,15 +84,6 @@ int main(int argc, char** argv) {
       std::printf("%s: %d frames %dx%d at %g fps (%.1f s of video), %.1f s\n", path.c_str(), frames, video_width,
                   video_height, fps, frames / fps, secondsSince(start));
     }
-  } catch (const viz::InputError& e) {
-    std::fprintf(stderr, "armswing_render: bad input: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const viz::RenderError& e) {
-    std::fprintf(stderr, "armswing_render: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "armswing_render: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

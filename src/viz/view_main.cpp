@@ -13,7 +13,6 @@ using namespace armswing;
 
 namespace {
 
-using armswing::app::kExitBadInput;
 
 // "SECONDS:KEY" → a scripted key; InputError otherwise.
 viz::ScriptedKey parsePress(const std::string& spec) {
@@ -58,11 +57,12 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.footer("\n" + viz::viewerKeysHelp() + "\nPlots: the stance foot's vertical moment m_z (measured, and as the "
              "controller predicts it; in double support the more loaded foot) and both shoulder flexion angles, "
-             "against simulation time.\nExit status: 0 ok, 1 no display / OpenGL / screenshot timeout, 2 bad input.");
+             "against simulation time.\nExit status: 0 ok, 1 no display / OpenGL / screenshot timeout, 2 bad input, 3 internal "
+             "error (a bug).");
 
   if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
 
-  try {
+  return armswing::app::runCommand("armswing_view", [&] {
     if (shots.size() != at.size()) {
       throw viz::InputError("give one --at SECONDS per --screenshot FILE (" + std::to_string(shots.size()) +
                             " screenshots, " + std::to_string(at.size()) + " times)");
@@ -71,20 +71,5 @@ int main(int argc, char** argv) {
     for (const std::string& p : presses) options.keys.push_back(parsePress(p));
     const experiment::Config config = experiment::loadConfig(config_path, sets);
     return viz::runViewer(config, options);
-  } catch (const experiment::ConfigError& e) {
-    std::fprintf(stderr, "armswing_view: config error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const viz::InputError& e) {
-    std::fprintf(stderr, "armswing_view: bad input: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "armswing_view: bad input: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const viz::RenderError& e) {
-    std::fprintf(stderr, "armswing_view: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "armswing_view: %s\n", e.what());
-    return 1;
-  }
+  });
 }
