@@ -4,19 +4,6 @@
 
 namespace armswing::wbc {
 
-namespace {
-
-// True if the Cholesky factor's smallest pivot (L_ii²) is at least `tol` times its largest.
-template <typename Llt>
-bool wellConditioned(const Llt& llt, double tol) {
-  if (llt.info() != Eigen::Success) return false;
-  const auto d = llt.matrixLLT().diagonal();
-  const double lo = d.minCoeff(), hi = d.maxCoeff();
-  return lo * lo >= tol * hi * hi;
-}
-
-}  // namespace
-
 ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> contact_sites)
     : robot_(robot),
       sites_(std::move(contact_sites)),
@@ -40,8 +27,8 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> conta
       Wn_(k_, 6),
       llt_H_(k_),
       tmp_k_(k_) {
-  if (sites_.empty() || sites_.size() > 2) throw std::invalid_argument("ContactSpace: 1 or 2 feet");
-  if (n_ != k_ + 6) throw std::invalid_argument("ContactSpace: expects a free-floating base (nv = nu + 6)");
+  if (sites_.empty() || sites_.size() > 2) throw std::logic_error("ContactSpace: 1 or 2 feet");
+  if (n_ != k_ + 6) throw std::logic_error("ContactSpace: expects a free-floating base (nv = nu + 6)");
   // The first foot's leg: the dofs of the bodies from its site up to the base (mj_jac leaves every
   // other column of its Jacobian exactly zero).
   const mjModel* m = robot.model();
@@ -116,7 +103,7 @@ bool ContactSpace::compute() {
     llt_C.matrixL().solveInPlace(Cn_);
     M.noalias() = Wn_.transpose() * Wn_;
     const Eigen::LLT<Matrix6d> llt_W(M);
-    if (llt_W.info() != Eigen::Success) return false;
+    if (!wellConditioned(llt_W, tol)) return false;
     llt_W.matrixU().solveInPlace<Eigen::OnTheRight>(Wn_);
     phi_rank_ = k_ - 6;
   }

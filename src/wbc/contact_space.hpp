@@ -7,11 +7,45 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "robot/robot_view.hpp"
 
 namespace armswing::wbc {
+
+// Smallest over largest pivot of a Cholesky factorization of an SPD matrix, dimensionless in
+// [0, 1]; 0 if the factorization failed or a pivot is not finite. Plain Cholesky (LLT): the
+// pivots are L_ii². They lie inside the eigenvalue range, so the ratio is at least the matrix's
+// reciprocal condition number, but without pivoting it can miss a near-singular matrix by many
+// orders of magnitude (when the weak direction loads mostly on early rows).
+template <typename MatrixType, int UpLo>
+double choleskyPivotRatio(const Eigen::LLT<MatrixType, UpLo>& llt) {
+  const auto d = llt.matrixLLT().diagonal();
+  // (Eigen's LLT lets a NaN pivot through with Success, and minCoeff may skip NaNs.)
+  if (llt.info() != Eigen::Success || !d.allFinite()) return 0.0;
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  const double ratio = (lo / hi) * (lo / hi);
+  return std::isfinite(ratio) ? ratio : 0.0;
+}
+
+// The same for Cholesky with diagonal pivoting (LDLT, pivots D_ii; a pivot ≤ 0 counts as zero):
+// the largest remaining diagonal goes first, so a near-singular direction ends in the last pivots
+// and the ratio tracks the reciprocal condition number (within a factor 1.3 on the task inertia).
+template <typename MatrixType, int UpLo>
+double choleskyPivotRatio(const Eigen::LDLT<MatrixType, UpLo>& ldlt) {
+  const auto d = ldlt.vectorD();
+  if (ldlt.info() != Eigen::Success || !d.allFinite()) return 0.0;
+  const double ratio = std::max(d.minCoeff(), 0.0) / d.maxCoeff();
+  return std::isfinite(ratio) ? ratio : 0.0;
+}
+
+// True if the factorization succeeded and its smallest pivot is at least `tol` times its largest.
+template <typename Decomposition>
+bool wellConditioned(const Decomposition& dec, double tol) {
+  return choleskyPivotRatio(dec) >= tol;
+}
 
 // Contact-space quantities for one contact set (one or two feet, 6 rows each).
 //
@@ -31,10 +65,12 @@ namespace armswing::wbc {
 class ContactSpace {
  public:
   // `contact_sites`: the sole site of each foot in contact (1 or 2); rows are [lin; ang] per site.
+  // Throws std::logic_error for another count or a model without a free-floating base (nv ≠ nu + 6):
+  // both are programming errors, not bad input.
   ContactSpace(const robot::RobotView& robot, std::vector<int> contact_sites);
 
-  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, J_c1,base, H or
-  // C Cᵀ is numerically singular beyond the documented tolerance (see conditionTolerance()).
+  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, J_c1,base, H,
+  // C Cᵀ or WᵀW is numerically singular beyond the documented tolerance (see conditionTolerance()).
   bool compute();
 
   // Rows c = 6 × feet.
@@ -58,7 +94,7 @@ class ContactSpace {
   const Eigen::VectorXd& lambdaDrift() const { return lambdaDrift_; }
   // Rank of Φ found by the last compute(): k in single support, k − 6 in double support.
   int phiRank() const { return phi_rank_; }
-  // Cholesky pivots (of Λ_c⁻¹, H, and C Cᵀ) below this fraction of the largest pivot of the same
+  // Cholesky pivots (of Λ_c⁻¹, H, C Cᵀ and WᵀW) below this fraction of the largest pivot of the same
   // matrix count as zero, as does an LU reciprocal-condition estimate of J_c1,base below it;
   // compute() then fails. Pivots lie inside the eigenvalue range, so a failure means a condition
   // number above 1/conditionTolerance() (not every such matrix is caught).

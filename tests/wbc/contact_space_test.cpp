@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
@@ -79,6 +82,26 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
   Eigen::MatrixXd JstarT = JT.transpose();
   cs.project(JstarT);
   EXPECT_LT((JstarT.transpose() - J * Ubar).norm(), 1e-9 * (J * Ubar).norm());
+}
+
+// A contact set of other than one or two feet is a programming error (std::logic_error), not bad
+// input (std::invalid_argument, which the command line reports as a usage error).
+TEST(ContactSpaceInvariants, FootCountOtherThanOneOrTwoIsALogicError) {
+  HumanFixture f;
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  const int sole_l = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteL);
+  const int sole_r = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteR);
+  for (const std::vector<int>& sites : {std::vector<int>{}, std::vector<int>{sole_l, sole_r, sole_l}}) {
+    try {
+      wbc::ContactSpace cs(view, sites);
+      ADD_FAILURE() << sites.size() << " feet accepted";
+    } catch (const std::invalid_argument& e) {
+      ADD_FAILURE() << "invalid_argument for " << sites.size() << " feet: " << e.what();
+    } catch (const std::logic_error& e) {
+      EXPECT_NE(std::string(e.what()).find("1 or 2 feet"), std::string::npos) << e.what();
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Feet, ContactSpaceOperators, ::testing::Values(2, 1),
