@@ -20,7 +20,7 @@ struct ModeWorkspace {
         JT(m, robot.nu()),
         RJstarT(robot.nu(), m),
         LstarInv(m, m),
-        llt_task(m),
+        ldlt_task(m),
         F(m),
         tmp_m(m),
         tau_task(robot.nu()),
@@ -43,7 +43,9 @@ struct ModeWorkspace {
   Eigen::VectorXd Jdqd, xdd_ref;
   // J T (m×k; J* = J T P), R (J T)ᵀ (k×m, Φ = RᵀR), Λ*⁻¹ (m×m, lower triangle).
   Eigen::MatrixXd JT, RJstarT, LstarInv;
-  Eigen::LLT<Eigen::MatrixXd> llt_task;
+  // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
+  // Cholesky missed the straight-kneed single support by six orders of magnitude).
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_task;
   Eigen::VectorXd F, tmp_m;
   Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
   Eigen::VectorXd tau_proj;  // N*ᵀ τ_null (k)
@@ -60,7 +62,7 @@ struct ModeWorkspace {
     tmp_k = x;
     cs.applyPhiRoot(tmp_k);
     tmp_m.noalias() = RJstarT.transpose() * tmp_k;
-    llt_task.solveInPlace(tmp_m);
+    ldlt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
     cs.project(out);
     out = x - out;
@@ -70,7 +72,7 @@ struct ModeWorkspace {
     out = x;
     cs.project(out);
     tmp_m.noalias() = JT * out;
-    llt_task.solveInPlace(tmp_m);
+    ldlt_task.solveInPlace(tmp_m);
     tmp_k.noalias() = RJstarT * tmp_m;
     cs.applyPhiRootT(tmp_k);
     out = x - tmp_k;
@@ -227,7 +229,7 @@ void WholeBodyController::buildTasks(ModeWorkspace& w, const TaskReference& ref)
   }
 }
 
-void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& ref) {
+ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& ref) {
   // Internal wrenches: y = (f, m) on the left sole, its opposite (transported) on the right.
   // They leave every acceleration unchanged; λ changes by −Z y (controller-math.md §1).
   const ContactSpace& cs = w.cs;
@@ -252,16 +254,23 @@ void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& 
   weight << 1, 1, 1, wL, wL, wL, 1, 1, 1, wR, wR, wR;
   const Eigen::Matrix<double, 12, 6> WZ = weight.asDiagonal() * w.Z;
   const Eigen::Matrix<double, 6, 6> H = w.Z.transpose() * WZ;
-  const Eigen::Matrix<double, 6, 1> y = H.llt().solve(WZ.transpose() * residual);
+  // H = diag(w_L) + Z_Rᵀ diag(w_R) Z_R ⪰ diag(w_L) ≥ 0.9 I for finite inputs, so it fails only on a
+  // non-finite load share or sole position, or on soles absurdly far apart (pivot ratio ~ 1/|d_LR|²).
+  if (!H.allFinite() || !residual.allFinite()) return ControlStatus::NonFinite;
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt_H(H);  // fixed size: no allocation
+  if (!wellConditioned(llt_H, ContactSpace::conditionTolerance())) return ControlStatus::SingularContact;
+  const Eigen::Matrix<double, 6, 1> y = llt_H.solve(WZ.transpose() * residual);
   // τ_int = (J_cᵀ Z y) on the actuated joints.
   const Eigen::Matrix<double, 12, 1> Zy = w.Z * y;
   result_.tau.noalias() += cs.Jc().rightCols(k_).transpose() * Zy;
+  return ControlStatus::Ok;
 }
 
 const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   ModeWorkspace& w = *modes_[static_cast<int>(ref.support)];
   ContactSpace& cs = w.cs;
   result_.status = ControlStatus::Ok;
+  result_.task_pivot_ratio = 0.0;
   if (!cs.compute()) {
     result_.status = ControlStatus::SingularContact;
     return result_;
@@ -275,14 +284,15 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   cs.applyPhiRoot(w.RJstarT);
   w.LstarInv.setZero();
   w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(w.RJstarT.transpose());
-  w.llt_task.compute(w.LstarInv);
-  if (w.llt_task.info() != Eigen::Success) {
+  w.ldlt_task.compute(w.LstarInv);
+  result_.task_pivot_ratio = choleskyPivotRatio(w.ldlt_task);
+  if (!(result_.task_pivot_ratio >= taskPivotTolerance())) {
     result_.status = ControlStatus::SingularTask;
     return result_;
   }
   w.F = w.xdd_ref - w.Jdqd;
   w.F.noalias() -= w.J * cs.qddDrift();
-  w.llt_task.solveInPlace(w.F);
+  w.ldlt_task.solveInPlace(w.F);
   w.tau_task.noalias() = w.JT.transpose() * w.F;
   cs.project(w.tau_task);
 
@@ -334,8 +344,16 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   w.applyNstarT(w.tau_null, w.tau_proj);
   result_.tau = w.tau_task + w.tau_proj;
 
-  if (ref.support == Support::Double) distributeLoad(w, ref);
+  if (ref.support == Support::Double) {
+    result_.status = distributeLoad(w, ref);
+    if (result_.status != ControlStatus::Ok) return result_;
+  }
 
+  // Before the limits: clipping would turn ±∞ into ±limit and hide it (NaN would pass through).
+  if (!result_.tau.allFinite()) {
+    result_.status = ControlStatus::NonFinite;
+    return result_;
+  }
   // Torque limits.
   result_.saturated = 0;
   for (int i = 0; i < k_; ++i) {
@@ -344,10 +362,6 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
       result_.tau[i] = std::clamp(result_.tau[i], -lim, lim);
       ++result_.saturated;
     }
-  }
-  if (!result_.tau.allFinite()) {
-    result_.status = ControlStatus::NonFinite;
-    return result_;
   }
 
   // Predicted contact wrench for the torque actually applied (eq. 3).

@@ -62,6 +62,11 @@ struct TaskReference {
 };
 
 // Why a tick could not produce torques.
+//   SingularContact: Λ_c⁻¹, J_c1,base, H, C Cᵀ or WᵀW of the contact space (ContactSpace::compute),
+//     or the double-support load-distribution normal matrix, failed its relative pivot test.
+//   SingularTask: Λ*⁻¹ failed WholeBodyController::taskPivotTolerance() (a task lost rank, e.g.
+//     the pelvis height with straight knees).
+//   NonFinite: τ before the torque limits, or an input of the load distribution, is not finite.
 enum class ControlStatus { Ok = 0, SingularContact, SingularTask, NonFinite };
 
 // What one tick produced.
@@ -77,6 +82,9 @@ struct ControlResult {
   double err_pelvis_ori = 0.0, err_torso_ori = 0.0, err_head_ori = 0.0, err_pelvis_z = 0.0;
   // Number of joints whose torque was clipped to its limit this tick.
   int saturated = 0;
+  // Smallest over largest pivot of Λ*⁻¹'s pivoted Cholesky (LDLT) this tick, dimensionless; 0 if
+  // the contact space failed first (see taskPivotTolerance()).
+  double task_pivot_ratio = 0.0;
   // Ok, or why not.
   ControlStatus status = ControlStatus::Ok;
 };
@@ -104,6 +112,16 @@ class WholeBodyController {
 
   // The contact space of the last tick's support mode (for tests and diagnostics).
   const ContactSpace& contactSpace(Support s) const;
+  // Relative pivot tolerance of Λ*⁻¹ (m×m; LDLT pivots, see choleskyPivotRatio): a smaller ratio
+  // gives SingularTask. It is the contact space's tolerance, and physically far past any motor:
+  // near a rank loss (straight knees) the task torque grows as c·a/√ratio, with a the acceleration
+  // asked along the weak direction (m/s²) and c ≈ 0.17 N·m/(m/s²) in double and 0.11 in single
+  // support (measured at knees 1e-6…1e-3 rad, the state of tests/wbc/near_singular_test.cpp).
+  // At 1e-9, a = 1 m/s² already needs 3.6e3…5.4e3 N·m, 15…22 times the strongest motor (250 N·m);
+  // that motor is reached near 2e-7…5e-7. The walks of `reproduce` stay at ratios ≥ 2e-5 (single
+  // support) and ≥ 2e-4 (double). Above the tolerance, torques beyond the limits are clipped and
+  // counted in ControlResult::saturated.
+  static constexpr double taskPivotTolerance() { return ContactSpace::conditionTolerance(); }
   // Task rows of a support mode: 12 in double support, 18 in single support.
   static int taskRows(Support s) { return s == Support::Double ? 12 : 18; }
   // Stacked task Jacobian J (m×n), J̇q̇ (m) and commanded ẍ_ref (m) of the last tick in mode s.
@@ -122,7 +140,8 @@ class WholeBodyController {
   // Fills J, J̇q̇, ẍ_ref and the errors for the tasks of mode s.
   void buildTasks(ModeWorkspace& w, const TaskReference& ref);
   // Adds a double-support internal-force torque that moves the load toward the desired share.
-  void distributeLoad(ModeWorkspace& w, const TaskReference& ref);
+  // Returns Ok, or why its 6×6 normal matrix could not be factored (τ is then unchanged).
+  ControlStatus distributeLoad(ModeWorkspace& w, const TaskReference& ref);
 
   const robot::RobotView& robot_;
   FrameIds ids_;

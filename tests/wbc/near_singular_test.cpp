@@ -1,9 +1,12 @@
 // Near-singular configurations: as the knees straighten, the pelvis-height task loses rank.
-// The controller must then either give finite torques or say which matrix is singular
-// (ControlStatus), never a non-finite torque reported as Ok.
+// The controller must then either give torques the motors can deliver or say which matrix is
+// singular (ControlStatus), never a non-finite torque reported as Ok, and never (at a straight
+// knee) torques far beyond the motor limits that the clipping then hides.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <string>
 
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
@@ -16,12 +19,28 @@ namespace {
 using wbc::ControlStatus;
 using wbc::Support;
 
+// One tick's result, with the motor limits (k, N·m) the controller was given.
+struct Tick {
+  wbc::ControlResult result;
+  Eigen::VectorXd torque_limit_Nm;
+};
+
 // Status and torque of one tick with both legs straightened to knee angle `knee_rad` (hips
-// and ankles at zero flexion), in support `s`.
-wbc::ControlResult tickWithKnees(double knee_rad, Support s) {
+// and ankles at zero flexion), in support `s`. The controller is set up as a walk sets it up:
+// the model's motor limits, arms at their nominal angles, range keeping on the arms only.
+Tick tickWithKnees(double knee_rad, Support s) {
   test::HumanFixture f(3, 0.0, 0.1);
   const mjModel* m = f.model.get();
   namespace names = model::names;
+  Eigen::VectorXd torque_limit(m->nu), range_margin(m->nu);
+  for (int i = 0; i < m->nu; ++i) {
+    const model::JointSpec& joint = f.human.joints[i];
+    // The motor's symmetric ctrlrange (gear 1: N·m), what the simulator applies.
+    torque_limit[i] = std::min(-m->actuator_ctrlrange[2 * i], m->actuator_ctrlrange[2 * i + 1]);
+    const bool arm = joint.name.rfind("shoulder_", 0) == 0 || joint.name.rfind("elbow_", 0) == 0;
+    range_margin[i] = arm ? 0.25 : 0.0;
+    if (arm) f.data->qpos[7 + i] = joint.nominal_rad;
+  }
   for (const char* side : {"_l", "_r"}) {
     for (const char* joint : {"hip_flex", "knee", "ankle_flex"}) {
       const int j = mj_name2id(m, mjOBJ_JOINT, (std::string(joint) + side).c_str());
@@ -35,8 +54,7 @@ wbc::ControlResult tickWithKnees(double knee_rad, Support s) {
                           mj_name2id(m, mjOBJ_BODY, names::kPelvis), mj_name2id(m, mjOBJ_BODY, names::kTorso),
                           mj_name2id(m, mjOBJ_BODY, names::kHead)};
   const Eigen::VectorXd q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, m->nu);
-  wbc::WholeBodyController ctrl(view, ids, q_nom, Eigen::VectorXd::Constant(m->nu, 1e9),
-                                Eigen::VectorXd::Constant(m->nu, 0.2), wbc::Gains{});
+  wbc::WholeBodyController ctrl(view, ids, q_nom, torque_limit, range_margin, wbc::Gains{});
   ctrl.setFootMomentPolicy({true, 0.0});
   wbc::TaskReference ref;
   ref.support = s;
@@ -44,19 +62,40 @@ wbc::ControlResult tickWithKnees(double knee_rad, Support s) {
   ref.z_W_pelvis = view.p_W_body(ids.pelvis).z() + 0.02;  // asks for more height than the legs have
   ref.R_W_pelvis = ref.R_W_torso = ref.R_W_head = Eigen::Matrix3d::Identity();
   ref.p_W_swing = view.p_W_site(ids.sole_site[s == Support::Left ? 1 : 0]) + Eigen::Vector3d(0.0, 0.0, 0.02);
-  return ctrl.compute(ref);
+  return {ctrl.compute(ref), torque_limit};
 }
 
 TEST(NearSingular, StraighteningKneesGivesFiniteTorquesOrAStatus) {
   for (Support s : {Support::Double, Support::Left, Support::Right}) {
     // Bent knees: a regular tick.
-    const wbc::ControlResult bent = tickWithKnees(0.3, s);
-    EXPECT_EQ(bent.status, ControlStatus::Ok);
-    EXPECT_TRUE(bent.tau.allFinite());
+    const Tick bent = tickWithKnees(0.3, s);
+    EXPECT_EQ(bent.result.status, ControlStatus::Ok);
+    EXPECT_TRUE(bent.result.tau.allFinite());
+    EXPECT_GE(bent.result.task_pivot_ratio, wbc::WholeBodyController::taskPivotTolerance()) << "support " << int(s);
     for (double knee : {0.1, 1e-2, 1e-4, 0.0}) {
-      const wbc::ControlResult r = tickWithKnees(knee, s);
+      const wbc::ControlResult& r = tickWithKnees(knee, s).result;
       EXPECT_NE(r.status, ControlStatus::NonFinite) << "knee " << knee << " support " << int(s);
-      if (r.status == ControlStatus::Ok) EXPECT_TRUE(r.tau.allFinite()) << "knee " << knee;
+      if (r.status == ControlStatus::Ok) {
+        EXPECT_TRUE(r.tau.allFinite()) << "knee " << knee;
+      }
+    }
+  }
+}
+
+TEST(NearSingular, StraightKneesGiveASingularStatusOrTorquesWithinTheMotorLimits) {
+  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+    for (double knee : {0.0, 1e-4}) {
+      const Tick t = tickWithKnees(knee, s);
+      const wbc::ControlResult& r = t.result;
+      SCOPED_TRACE("support " + std::to_string(int(s)) + " knee " + std::to_string(knee) + " task pivot ratio " +
+                   std::to_string(r.task_pivot_ratio));
+      const bool singular = r.status == ControlStatus::SingularContact || r.status == ControlStatus::SingularTask;
+      if (singular) continue;
+      ASSERT_EQ(r.status, ControlStatus::Ok);
+      ASSERT_TRUE(r.tau.allFinite());
+      // No joint was clipped, so τ is what the controller asked for, and it is within the limits.
+      EXPECT_EQ(r.saturated, 0);
+      for (int i = 0; i < r.tau.size(); ++i) EXPECT_LE(std::abs(r.tau[i]), t.torque_limit_Nm[i]) << "joint " << i;
     }
   }
 }

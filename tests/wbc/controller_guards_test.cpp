@@ -1,0 +1,136 @@
+// The controller's guards: the pivot test shared by contact space and task inertia, and
+// non-finite inputs.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../support/human_fixture.hpp"
+#include "model/human_model.hpp"
+#include "robot/robot_view.hpp"
+#include "wbc/controller.hpp"
+
+namespace armswing {
+namespace {
+
+using wbc::ControlStatus;
+using wbc::Support;
+
+// True for the shoulder and elbow joints, the ones no task holds.
+bool isArmJoint(const std::string& name) { return name.rfind("shoulder_", 0) == 0 || name.rfind("elbow_", 0) == 0; }
+
+// The human in quiet standing with its arms at their nominal angles, and a controller set up as a
+// walk sets it up (model motor limits, 0.25 rad range margins on the arms, q_nominal = this pose).
+struct GuardRig {
+  test::HumanFixture f{3, 0.02, 0.1};
+  std::unique_ptr<robot::RobotView> view;
+  wbc::FrameIds ids;
+  Eigen::VectorXd q_nom, torque_limit, range_margin;
+  std::unique_ptr<wbc::WholeBodyController> ctrl;
+
+  // `before_view` may change the model (masses) before the view and controller are built.
+  explicit GuardRig(const std::function<void(mjModel*, mjData*)>& before_view = {}) {
+    mjModel* m = f.model.get();
+    const int k = m->nu;
+    torque_limit.resize(k);
+    range_margin.resize(k);
+    for (int i = 0; i < k; ++i) {
+      const model::JointSpec& joint = f.human.joints[i];
+      torque_limit[i] = joint.torque_limit_Nm;
+      range_margin[i] = isArmJoint(joint.name) ? 0.25 : 0.0;
+      if (isArmJoint(joint.name)) f.data->qpos[7 + i] = joint.nominal_rad;
+    }
+    if (before_view) before_view(m, f.data.get());
+    mj_forward(m, f.data.get());
+    view = std::make_unique<robot::RobotView>(m);
+    view->update(f.data->qpos, f.data->qvel);
+    namespace names = model::names;
+    ids = {{mj_name2id(m, mjOBJ_SITE, names::kSoleSiteL), mj_name2id(m, mjOBJ_SITE, names::kSoleSiteR)},
+           mj_name2id(m, mjOBJ_BODY, names::kPelvis), mj_name2id(m, mjOBJ_BODY, names::kTorso),
+           mj_name2id(m, mjOBJ_BODY, names::kHead)};
+    q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, k);
+    ctrl = std::make_unique<wbc::WholeBodyController>(*view, ids, q_nom, torque_limit, range_margin, wbc::Gains{});
+  }
+
+  // Actuated index of a joint by name.
+  int actuated(const char* name) const {
+    return mj_name2id(f.model.get(), mjOBJ_JOINT, name) - 1;  // joint 0 is the free joint
+  }
+
+  // A reference that holds the current pose in support s.
+  wbc::TaskReference holdReference(Support s) const {
+    wbc::TaskReference ref;
+    ref.support = s;
+    ref.p_W_com = view->p_W_com().head<2>();
+    ref.z_W_pelvis = view->p_W_body(ids.pelvis).z();
+    ref.R_W_pelvis = view->R_W_body(ids.pelvis);
+    ref.R_W_torso = view->R_W_body(ids.torso);
+    ref.R_W_head = view->R_W_body(ids.head);
+    const int swing = ids.sole_site[s == Support::Left ? 1 : 0];
+    ref.p_W_swing = view->p_W_site(swing) + Eigen::Vector3d(0.0, 0.0, 0.01);
+    ref.R_W_swing = view->R_W_site(swing);
+    return ref;
+  }
+};
+
+// A symmetric positive definite matrix Q diag(1, …, 1, μ) Qᵀ whose weak eigenvector (eigenvalue
+// μ) lies almost entirely on the first row: it loads the last rows only by δ.
+Eigen::MatrixXd weakOnFirstRow(int n, double mu, double delta) {
+  Eigen::VectorXd v = Eigen::VectorXd::Constant(n, delta);
+  v[0] = 1.0;
+  v.normalize();
+  return Eigen::MatrixXd::Identity(n, n) - (1.0 - mu) * v * v.transpose();
+}
+
+TEST(ControllerGuards, PivotedFactorizationRevealsAWeakDirectionPlainCholeskyMisses) {
+  const double mu = 1e-14, tol = wbc::ContactSpace::conditionTolerance();
+  const Eigen::MatrixXd A = weakOnFirstRow(6, mu, 5e-4);
+  const Eigen::LLT<Eigen::MatrixXd> llt(A);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(A);
+  // The condition number is 1/μ, yet the unpivoted pivots are about 5δ², 0.8, …, μ/δ²: ratio 4e-8.
+  EXPECT_GT(wbc::choleskyPivotRatio(llt), 10 * tol);
+  EXPECT_LT(wbc::choleskyPivotRatio(ldlt), 10 * mu);
+  EXPECT_GT(wbc::choleskyPivotRatio(ldlt), 0.1 * mu);
+  EXPECT_FALSE(wbc::wellConditioned(ldlt, tol));
+  // Failed or non-finite factorizations count as singular.
+  EXPECT_EQ(wbc::choleskyPivotRatio(Eigen::LLT<Eigen::MatrixXd>(-A)), 0.0);
+  Eigen::MatrixXd nan = A;
+  nan(2, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(wbc::choleskyPivotRatio(Eigen::LLT<Eigen::MatrixXd>(nan)), 0.0);
+  EXPECT_EQ(wbc::choleskyPivotRatio(Eigen::LDLT<Eigen::MatrixXd>(nan)), 0.0);
+  EXPECT_TRUE(wbc::wellConditioned(Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd::Identity(4, 4)), tol));
+}
+
+TEST(ControllerGuards, RegularTicksAreOkWithAWellConditionedTaskInertia) {
+  GuardRig rig;
+  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+    const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));
+    EXPECT_EQ(r.status, ControlStatus::Ok) << int(s);
+    EXPECT_GE(r.task_pivot_ratio, wbc::WholeBodyController::taskPivotTolerance()) << int(s);
+    EXPECT_LE(r.task_pivot_ratio, 1.0);
+  }
+}
+
+TEST(ControllerGuards, NonFiniteReferenceGivesNonFinite) {
+  GuardRig rig;
+  for (Support s : {Support::Double, Support::Left}) {
+    wbc::TaskReference ref = rig.holdReference(s);
+    ref.a_W_com.x() = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite) << int(s);
+  }
+  // The double-support load share feeds the internal-force solve.
+  wbc::TaskReference ref = rig.holdReference(Support::Double);
+  ref.load_share_left = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite);
+  // And the controller recovers on the next regular tick.
+  EXPECT_EQ(rig.ctrl->compute(rig.holdReference(Support::Double)).status, ControlStatus::Ok);
+}
+
+}  // namespace
+}  // namespace armswing
