@@ -270,6 +270,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   ModeWorkspace& w = *modes_[static_cast<int>(ref.support)];
   ContactSpace& cs = w.cs;
   result_.status = ControlStatus::Ok;
+  result_.moment_level_dropped = false;
   result_.task_pivot_ratio = 0.0;
   if (!cs.compute()) {
     result_.status = ControlStatus::SingularContact;
@@ -325,17 +326,24 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
     // relation as J*ᵀ to J̄*ᵀ = Λ*J*Φ), i.e. the torque of least acceleration energy giving m̃.
     cs.applyPhiPinv(w.G, w.tau_null);  // Φ⁻¹ Gᵀ
     const double GPhiG = w.G.dot(w.tau_null);
+    cs.applyPhiPinv(w.g, w.tmp_k);  // Φ⁻¹ gᵀ
+    const double gPhig = w.g.dot(w.tmp_k);
     const double m_z_task = cs.lambdaDrift()[row] - w.g.dot(w.tau_task);
     const double m_z_free = m_z_task - w.G.dot(w.tau_post);
     const double m_d = std::clamp(m_z_free, -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
     result_.m_z_task = m_z_task;
-    if (GPhiG > 1e-12) {
+    // Relative test (an absolute one depends on the body's mass and size): N* is a Φ⁻¹-orthogonal
+    // projector (Φ⁻¹N* = Φ⁻¹ − J*ᵀΛ*J* is symmetric), so GΦ⁻¹Gᵀ / gΦ⁻¹gᵀ ∈ [0, 1] is the share of
+    // the moment's torque authority the tasks leave. |Ḡ| grows as 1/√(GΦ⁻¹Gᵀ): below the tolerance
+    // G is rounding noise and m̃ would need 1/√tol = 10⁶ times the torque it needs with no tasks.
+    if (GPhiG > kMomentAuthorityTolerance * gPhig) {
       w.Gbar = w.tau_null / GPhiG;
       // τ_null = Ḡ m̃ + (I − Ḡ G) τ_post
       const double m_tilde = m_z_task - m_d;
       w.tau_null = w.tau_post - w.Gbar * w.G.dot(w.tau_post) + w.Gbar * m_tilde;
     } else {
       w.tau_null = w.tau_post;
+      result_.moment_level_dropped = true;
     }
   } else {
     w.tau_null = w.tau_post;

@@ -85,6 +85,9 @@ struct ControlResult {
   // Smallest over largest pivot of Λ*⁻¹'s pivoted Cholesky (LDLT) this tick, dimensionless; 0 if
   // the contact space failed first (see taskPivotTolerance()).
   double task_pivot_ratio = 0.0;
+  // True on a tick where the moment level was wanted (single support, policy limited) but dropped
+  // because G Φ⁻¹ Gᵀ was negligible (the torques cannot change m_z outside the tasks).
+  bool moment_level_dropped = false;
   // Ok, or why not.
   ControlStatus status = ControlStatus::Ok;
 };
@@ -150,6 +153,8 @@ class WholeBodyController {
   Eigen::VectorXd q_lo_, q_hi_, range_margin_;
   // Range keeping in the posture level: stiffness (1/s²) and damping (1/s) inside the margin.
   static constexpr double kLimitStiffness = 400.0, kLimitDamping = 40.0;
+  // The moment level is dropped when G Φ⁻¹ Gᵀ < this × g Φ⁻¹ gᵀ (dimensionless; see compute()).
+  static constexpr double kMomentAuthorityTolerance = 1e-12;
   Gains gains_;
   FootMomentPolicy moment_policy_;
   int n_, k_;

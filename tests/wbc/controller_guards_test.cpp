@@ -1,5 +1,5 @@
-// The controller's guards: the pivot test shared by contact space and task inertia, and
-// non-finite inputs.
+// The controller's guards: the pivot test shared by contact space and task inertia, non-finite
+// inputs, and the moment level dropped (and said so).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -130,6 +130,54 @@ TEST(ControllerGuards, NonFiniteReferenceGivesNonFinite) {
   EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite);
   // And the controller recovers on the next regular tick.
   EXPECT_EQ(rig.ctrl->compute(rig.holdReference(Support::Double)).status, ControlStatus::Ok);
+}
+
+TEST(ControllerGuards, MomentLevelIsKeptOnRegularTicks) {
+  GuardRig rig;
+  rig.ctrl->setFootMomentPolicy({true, 0.0});
+  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+    const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));
+    ASSERT_EQ(r.status, ControlStatus::Ok);
+    EXPECT_FALSE(r.moment_level_dropped) << int(s);
+  }
+}
+
+TEST(ControllerGuards, MomentLevelDroppedWhenNoTorqueOutsideTheTasksCanTurnTheFoot) {
+  // Massless arms with rotor inertia (armature): the eight arm joints are the whole task null
+  // space (18 task rows, 26 joints), and their torques no longer react on the body, so G = 0.
+  GuardRig rig([](mjModel* m, mjData* d) {
+    std::vector<bool> arm_body(m->nbody, false);
+    for (int j = 1; j < m->njnt; ++j) {
+      const char* name = mj_id2name(m, mjOBJ_JOINT, j);
+      if (name && isArmJoint(name)) {
+        arm_body[m->jnt_bodyid[j]] = true;
+        m->dof_armature[m->jnt_dofadr[j]] = 0.05;
+      }
+    }
+    for (int b = 1; b < m->nbody; ++b) {
+      if (arm_body[m->body_parentid[b]]) arm_body[b] = true;  // parents come before children
+      if (!arm_body[b]) continue;
+      m->body_mass[b] = 0.0;
+      for (int a = 0; a < 3; ++a) m->body_inertia[3 * b + a] = 0.0;
+    }
+    // mj_setConst recomputes the subtree masses at qpos0 (and leaves d there): keep the state.
+    const std::vector<mjtNum> qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv);
+    mj_setConst(m, d);
+    std::copy(qpos.begin(), qpos.end(), d->qpos);
+    std::copy(qvel.begin(), qvel.end(), d->qvel);
+  });
+  for (Support s : {Support::Left, Support::Right}) {
+    rig.ctrl->setFootMomentPolicy({true, 0.0});
+    const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));
+    ASSERT_EQ(r.status, ControlStatus::Ok) << int(s);
+    EXPECT_TRUE(r.moment_level_dropped) << int(s);
+    EXPECT_TRUE(r.tau.allFinite());
+    // Not wanted, so not dropped: a free moment, or double support.
+    rig.ctrl->setFootMomentPolicy({false, 0.0});
+    EXPECT_FALSE(rig.ctrl->compute(rig.holdReference(s)).moment_level_dropped) << int(s);
+  }
+  rig.ctrl->setFootMomentPolicy({true, 0.0});
+  EXPECT_FALSE(rig.ctrl->compute(rig.holdReference(Support::Double)).moment_level_dropped);
 }
 
 }  // namespace
