@@ -189,7 +189,7 @@ std::vector<JointSpec> jointSpecs(double torque_scale) {
                         {"lumbar_rot", -40, 40, 150, 0},  {"neck_flex", -60, 70, 50, 0},
                         {"neck_bend", -45, 45, 50, 0},    {"neck_rot", -80, 80, 50, 0}};
   const Base arm[] = {{"shoulder_flex", -60, 180, 100, 0}, {"shoulder_add", -150, 30, 100, 0},
-                      {"shoulder_rot", -90, 90, 60, 0},    {"elbow", 0, 150, 60, 0.17}};
+                      {"shoulder_rot", -90, 90, 60, 0},    {"elbow", 0, 150, 60, 0.35}};
   std::vector<JointSpec> out;
   const auto add = [&](const Base& b, const std::string& suffix) {
     out.push_back(JointSpec{std::string(b.name) + suffix, deg(b.lo_deg), deg(b.hi_deg),

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 
 namespace armswing::wbc {
 
@@ -111,6 +113,7 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
     modes_[static_cast<int>(s)] = std::make_unique<ModeWorkspace>(robot, s, ids);
   }
   result_.tau = Eigen::VectorXd::Zero(k_);
+  result_.in_range_margin = Eigen::VectorXi::Zero(k_);
   for (auto& w : result_.wrench_pred) w.setZero();
   // Joint ranges of the actuated hinges (actuator i drives joint i + 1); unlimited: ±∞.
   const mjModel* m = robot.model();
@@ -119,6 +122,20 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
   for (int i = 0; i < k_; ++i) {
     const int joint = m->actuator_trnid[2 * i];
     if (m->jnt_limited[joint]) q_lo_[i] = m->jnt_range[2 * joint], q_hi_[i] = m->jnt_range[2 * joint + 1];
+  }
+  // A nominal posture inside a range margin would have the range-keeping spring fight the posture
+  // level from the first tick on.
+  for (int i = 0; i < k_; ++i) {
+    const double margin = range_margin_[i];
+    if (!(margin > 0.0)) continue;
+    if (q_nominal_[i] < q_lo_[i] + margin || q_nominal_[i] > q_hi_[i] - margin) {
+      std::ostringstream msg;
+      msg << "WholeBodyController: joint " << i << " (" << mj_id2name(m, mjOBJ_JOINT, m->actuator_trnid[2 * i])
+          << "): nominal angle " << q_nominal_[i] << " rad lies inside its range margin " << margin
+          << " rad of the range [" << q_lo_[i] << ", " << q_hi_[i] << "] rad; allowed: ["
+          << q_lo_[i] + margin << ", " << q_hi_[i] - margin << "] rad";
+      throw std::invalid_argument(msg.str());
+    }
   }
 }
 
@@ -306,11 +323,13 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
     // Range keeping: inside range_margin of a joint's range limit, a stiff spring and damper push
     // it back, so null-space motion (the arms) does not rest on a limit the controller does not model.
     for (int i = 0; i < k_; ++i) {
+      result_.in_range_margin[i] = 0;
       if (range_margin_[i] <= 0.0) continue;
       const double into_lo = (q_lo_[i] + range_margin_[i]) - q_act[i];
       const double into_hi = q_act[i] - (q_hi_[i] - range_margin_[i]);
       if (into_lo > 0) w.qdd_post[i] += kLimitStiffness * into_lo - (qd_act[i] < 0 ? kLimitDamping * qd_act[i] : 0.0);
       if (into_hi > 0) w.qdd_post[i] -= kLimitStiffness * into_hi + (qd_act[i] > 0 ? kLimitDamping * qd_act[i] : 0.0);
+      result_.in_range_margin[i] = into_lo > 0 || into_hi > 0 ? 1 : 0;
     }
     w.qdd_post -= cs.qddDrift().tail(k_);
     cs.applyPhiPinv(w.qdd_post, w.tau_post);

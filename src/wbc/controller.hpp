@@ -88,6 +88,9 @@ struct ControlResult {
   // True on a tick where the moment level was wanted (single support, policy limited) but dropped
   // because G Φ⁻¹ Gᵀ was negligible (the torques cannot change m_z outside the tasks).
   bool moment_level_dropped = false;
+  // Per actuated joint (k): 1 if the joint is inside its range_margin of a range limit on this
+  // tick (the range-keeping spring acts on it), else 0.
+  Eigen::VectorXi in_range_margin;
   // Ok, or why not.
   ControlStatus status = ControlStatus::Ok;
 };
@@ -101,6 +104,8 @@ class WholeBodyController {
   // `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric bounds;
   // `range_margin` (k, rad): within this distance of a range limit the posture level pushes the
   // joint back (0 = off; meant for joints no task holds, i.e. the arms).
+  // Throws std::invalid_argument if a q_nominal[i] with range_margin[i] > 0 lies inside its margin
+  // (below q_lo + margin or above q_hi − margin): the spring would act from the first tick on.
   WholeBodyController(const robot::RobotView& robot, const FrameIds& ids, const Eigen::VectorXd& q_nominal,
                       const Eigen::VectorXd& torque_limit, const Eigen::VectorXd& range_margin, const Gains& gains);
   ~WholeBodyController();

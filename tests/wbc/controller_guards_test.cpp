@@ -1,5 +1,6 @@
 // The controller's guards: the pivot test shared by contact space and task inertia, non-finite
-// inputs, and the moment level dropped (and said so).
+// inputs, the moment level dropped (and said so), and range keeping (its per-joint flags and
+// the constructor's refusal of a nominal posture inside a range margin).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -178,6 +179,63 @@ TEST(ControllerGuards, MomentLevelDroppedWhenNoTorqueOutsideTheTasksCanTurnTheFo
   }
   rig.ctrl->setFootMomentPolicy({true, 0.0});
   EXPECT_FALSE(rig.ctrl->compute(rig.holdReference(Support::Double)).moment_level_dropped);
+}
+
+TEST(ControllerGuards, ConstructorRefusesANominalAngleInsideItsRangeMargin) {
+  GuardRig rig;
+  const int elbow = rig.actuated("elbow_l");
+  const int shoulder_add = rig.actuated("shoulder_add_r");
+  ASSERT_GE(elbow, 0);
+  ASSERT_GE(shoulder_add, 0);
+  // The model's own nominal pose is accepted (the rig built a controller from it).
+  EXPECT_NEAR(rig.q_nom[elbow], 0.35, 1e-12);
+  // Elbow range 0…150°: 0.1 rad is inside the lower 0.25 rad margin.
+  Eigen::VectorXd q = rig.q_nom;
+  q[elbow] = 0.1;
+  try {
+    wbc::WholeBodyController c(*rig.view, rig.ids, q, rig.torque_limit, rig.range_margin, wbc::Gains{});
+    FAIL() << "accepted a nominal angle inside the range margin";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("joint " + std::to_string(elbow)), std::string::npos) << what;
+    EXPECT_NE(what.find("nominal angle 0.1 rad"), std::string::npos) << what;
+    EXPECT_NE(what.find("margin 0.25 rad"), std::string::npos) << what;
+    EXPECT_NE(what.find("[0, 2.61799"), std::string::npos) << what;
+  }
+  // Shoulder adduction range −150…30°: 0.4 rad is inside the upper margin (above 0.274 rad).
+  q = rig.q_nom;
+  q[shoulder_add] = 0.4;
+  EXPECT_THROW(wbc::WholeBodyController(*rig.view, rig.ids, q, rig.torque_limit, rig.range_margin, wbc::Gains{}),
+               std::invalid_argument);
+  // Without a margin the same nominal angles are allowed.
+  q[elbow] = 0.1;
+  EXPECT_NO_THROW(wbc::WholeBodyController(*rig.view, rig.ids, q, rig.torque_limit,
+                                           Eigen::VectorXd::Zero(rig.q_nom.size()), wbc::Gains{}));
+}
+
+TEST(ControllerGuards, InRangeMarginFlagsTheJointsInsideTheirMargin) {
+  GuardRig rig;
+  const int k = static_cast<int>(rig.q_nom.size());
+  const int elbow = rig.actuated("elbow_r");
+  mjData* d = rig.f.data.get();
+  for (Support s : {Support::Double, Support::Left}) {
+    // At the nominal pose no joint is inside its margin.
+    rig.view->update(d->qpos, d->qvel);
+    const wbc::ControlResult& at_nominal = rig.ctrl->compute(rig.holdReference(s));
+    ASSERT_EQ(at_nominal.status, ControlStatus::Ok);
+    ASSERT_EQ(at_nominal.in_range_margin.size(), k);
+    EXPECT_EQ(at_nominal.in_range_margin.sum(), 0);
+    // The right elbow at 0.1 rad (margin 0.25 rad above its 0 limit): flagged, and only it.
+    d->qpos[7 + elbow] = 0.1;
+    mj_forward(rig.f.model.get(), d);
+    rig.view->update(d->qpos, d->qvel);
+    const wbc::ControlResult& inside = rig.ctrl->compute(rig.holdReference(s));
+    ASSERT_EQ(inside.status, ControlStatus::Ok);
+    for (int i = 0; i < k; ++i) EXPECT_EQ(inside.in_range_margin[i], i == elbow ? 1 : 0) << "joint " << i;
+    // Back at nominal, the flag clears.
+    d->qpos[7 + elbow] = rig.q_nom[elbow];
+    mj_forward(rig.f.model.get(), d);
+  }
 }
 
 }  // namespace

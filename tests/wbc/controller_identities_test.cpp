@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
@@ -31,8 +32,14 @@ struct ControllerRig {
     view.update(f.data->qpos, f.data->qvel);
     Eigen::VectorXd q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, m->nu);
     q_nom.array() += 0.1;  // posture pulls somewhere, so its torque is not zero
+    // The controller refuses a nominal angle inside a range margin: keep each one outside it.
+    const double margin = 0.2;
+    for (int i = 0; i < m->nu; ++i) {
+      const int j = m->actuator_trnid[2 * i];
+      if (m->jnt_limited[j]) q_nom[i] = std::clamp(q_nom[i], m->jnt_range[2 * j] + margin, m->jnt_range[2 * j + 1] - margin);
+    }
     ctrl = std::make_unique<wbc::WholeBodyController>(view, ids, q_nom, Eigen::VectorXd::Constant(m->nu, 1e9),
-                                                      Eigen::VectorXd::Constant(m->nu, 0.2), wbc::Gains{});
+                                                      Eigen::VectorXd::Constant(m->nu, margin), wbc::Gains{});
     // References a little away from the current state, with feed-forward terms.
     ref.p_W_com = view.p_W_com().head<2>() + Eigen::Vector2d(0.01, -0.02);
     ref.v_W_com = {0.1, 0.05};
