@@ -89,7 +89,8 @@ struct ControlResult {
   // because G Φ⁻¹ Gᵀ was negligible (the torques cannot change m_z outside the tasks).
   bool moment_level_dropped = false;
   // Per actuated joint (k): 1 if the joint is inside its range_margin of a range limit on this
-  // tick (the range-keeping spring acts on it), else 0.
+  // tick (the range-keeping spring acts on it), else 0. Filled by the posture level, so a tick
+  // that returns SingularContact or SingularTask leaves the previous tick's flags.
   Eigen::VectorXi in_range_margin;
   // Ok, or why not.
   ControlStatus status = ControlStatus::Ok;
