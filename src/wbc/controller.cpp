@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <stdexcept>
 
 namespace armswing::wbc {
 
@@ -20,7 +22,7 @@ struct ModeWorkspace {
         JT(m, robot.nu()),
         RJstarT(robot.nu(), m),
         LstarInv(m, m),
-        llt_task(m),
+        ldlt_task(m),
         F(m),
         tmp_m(m),
         tau_task(robot.nu()),
@@ -43,7 +45,9 @@ struct ModeWorkspace {
   Eigen::VectorXd Jdqd, xdd_ref;
   // J T (m×k; J* = J T P), R (J T)ᵀ (k×m, Φ = RᵀR), Λ*⁻¹ (m×m, lower triangle).
   Eigen::MatrixXd JT, RJstarT, LstarInv;
-  Eigen::LLT<Eigen::MatrixXd> llt_task;
+  // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
+  // Cholesky missed the straight-kneed single support by six orders of magnitude).
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_task;
   Eigen::VectorXd F, tmp_m;
   Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
   Eigen::VectorXd tau_proj;  // N*ᵀ τ_null (k)
@@ -60,7 +64,7 @@ struct ModeWorkspace {
     tmp_k = x;
     cs.applyPhiRoot(tmp_k);
     tmp_m.noalias() = RJstarT.transpose() * tmp_k;
-    llt_task.solveInPlace(tmp_m);
+    ldlt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
     cs.project(out);
     out = x - out;
@@ -70,7 +74,7 @@ struct ModeWorkspace {
     out = x;
     cs.project(out);
     tmp_m.noalias() = JT * out;
-    llt_task.solveInPlace(tmp_m);
+    ldlt_task.solveInPlace(tmp_m);
     tmp_k.noalias() = RJstarT * tmp_m;
     cs.applyPhiRootT(tmp_k);
     out = x - tmp_k;
@@ -109,6 +113,7 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
     modes_[static_cast<int>(s)] = std::make_unique<ModeWorkspace>(robot, s, ids);
   }
   result_.tau = Eigen::VectorXd::Zero(k_);
+  result_.in_range_margin = Eigen::VectorXi::Zero(k_);
   for (auto& w : result_.wrench_pred) w.setZero();
   // Joint ranges of the actuated hinges (actuator i drives joint i + 1); unlimited: ±∞.
   const mjModel* m = robot.model();
@@ -117,6 +122,20 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
   for (int i = 0; i < k_; ++i) {
     const int joint = m->actuator_trnid[2 * i];
     if (m->jnt_limited[joint]) q_lo_[i] = m->jnt_range[2 * joint], q_hi_[i] = m->jnt_range[2 * joint + 1];
+  }
+  // A nominal posture inside a range margin would have the range-keeping spring fight the posture
+  // level from the first tick on.
+  for (int i = 0; i < k_; ++i) {
+    const double margin = range_margin_[i];
+    if (!(margin > 0.0)) continue;
+    if (q_nominal_[i] < q_lo_[i] + margin || q_nominal_[i] > q_hi_[i] - margin) {
+      std::ostringstream msg;
+      msg << "WholeBodyController: joint " << i << " (" << mj_id2name(m, mjOBJ_JOINT, m->actuator_trnid[2 * i])
+          << "): nominal angle " << q_nominal_[i] << " rad lies inside its range margin " << margin
+          << " rad of the range [" << q_lo_[i] << ", " << q_hi_[i] << "] rad; allowed: ["
+          << q_lo_[i] + margin << ", " << q_hi_[i] - margin << "] rad";
+      throw std::invalid_argument(msg.str());
+    }
   }
 }
 
@@ -227,7 +246,7 @@ void WholeBodyController::buildTasks(ModeWorkspace& w, const TaskReference& ref)
   }
 }
 
-void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& ref) {
+ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& ref) {
   // Internal wrenches: y = (f, m) on the left sole, its opposite (transported) on the right.
   // They leave every acceleration unchanged; λ changes by −Z y (controller-math.md §1).
   const ContactSpace& cs = w.cs;
@@ -252,16 +271,24 @@ void WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& 
   weight << 1, 1, 1, wL, wL, wL, 1, 1, 1, wR, wR, wR;
   const Eigen::Matrix<double, 12, 6> WZ = weight.asDiagonal() * w.Z;
   const Eigen::Matrix<double, 6, 6> H = w.Z.transpose() * WZ;
-  const Eigen::Matrix<double, 6, 1> y = H.llt().solve(WZ.transpose() * residual);
+  // H = diag(w_L) + Z_Rᵀ diag(w_R) Z_R ⪰ diag(w_L) ≥ 0.9 I for finite inputs, so it fails only on a
+  // non-finite load share or sole position, or on soles absurdly far apart (pivot ratio ~ 1/|d_LR|²).
+  if (!H.allFinite() || !residual.allFinite()) return ControlStatus::NonFinite;
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt_H(H);  // fixed size: no allocation
+  if (!wellConditioned(llt_H, ContactSpace::conditionTolerance())) return ControlStatus::SingularContact;
+  const Eigen::Matrix<double, 6, 1> y = llt_H.solve(WZ.transpose() * residual);
   // τ_int = (J_cᵀ Z y) on the actuated joints.
   const Eigen::Matrix<double, 12, 1> Zy = w.Z * y;
   result_.tau.noalias() += cs.Jc().rightCols(k_).transpose() * Zy;
+  return ControlStatus::Ok;
 }
 
 const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   ModeWorkspace& w = *modes_[static_cast<int>(ref.support)];
   ContactSpace& cs = w.cs;
   result_.status = ControlStatus::Ok;
+  result_.moment_level_dropped = false;
+  result_.task_pivot_ratio = 0.0;
   if (!cs.compute()) {
     result_.status = ControlStatus::SingularContact;
     return result_;
@@ -275,14 +302,15 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   cs.applyPhiRoot(w.RJstarT);
   w.LstarInv.setZero();
   w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(w.RJstarT.transpose());
-  w.llt_task.compute(w.LstarInv);
-  if (w.llt_task.info() != Eigen::Success) {
+  w.ldlt_task.compute(w.LstarInv);
+  result_.task_pivot_ratio = choleskyPivotRatio(w.ldlt_task);
+  if (!(result_.task_pivot_ratio >= taskPivotTolerance())) {
     result_.status = ControlStatus::SingularTask;
     return result_;
   }
   w.F = w.xdd_ref - w.Jdqd;
   w.F.noalias() -= w.J * cs.qddDrift();
-  w.llt_task.solveInPlace(w.F);
+  w.ldlt_task.solveInPlace(w.F);
   w.tau_task.noalias() = w.JT.transpose() * w.F;
   cs.project(w.tau_task);
 
@@ -295,11 +323,13 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
     // Range keeping: inside range_margin of a joint's range limit, a stiff spring and damper push
     // it back, so null-space motion (the arms) does not rest on a limit the controller does not model.
     for (int i = 0; i < k_; ++i) {
+      result_.in_range_margin[i] = 0;
       if (range_margin_[i] <= 0.0) continue;
       const double into_lo = (q_lo_[i] + range_margin_[i]) - q_act[i];
       const double into_hi = q_act[i] - (q_hi_[i] - range_margin_[i]);
       if (into_lo > 0) w.qdd_post[i] += kLimitStiffness * into_lo - (qd_act[i] < 0 ? kLimitDamping * qd_act[i] : 0.0);
       if (into_hi > 0) w.qdd_post[i] -= kLimitStiffness * into_hi + (qd_act[i] > 0 ? kLimitDamping * qd_act[i] : 0.0);
+      result_.in_range_margin[i] = into_lo > 0 || into_hi > 0 ? 1 : 0;
     }
     w.qdd_post -= cs.qddDrift().tail(k_);
     cs.applyPhiPinv(w.qdd_post, w.tau_post);
@@ -315,17 +345,24 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
     // relation as J*ᵀ to J̄*ᵀ = Λ*J*Φ), i.e. the torque of least acceleration energy giving m̃.
     cs.applyPhiPinv(w.G, w.tau_null);  // Φ⁻¹ Gᵀ
     const double GPhiG = w.G.dot(w.tau_null);
+    cs.applyPhiPinv(w.g, w.tmp_k);  // Φ⁻¹ gᵀ
+    const double gPhig = w.g.dot(w.tmp_k);
     const double m_z_task = cs.lambdaDrift()[row] - w.g.dot(w.tau_task);
     const double m_z_free = m_z_task - w.G.dot(w.tau_post);
     const double m_d = std::clamp(m_z_free, -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
     result_.m_z_task = m_z_task;
-    if (GPhiG > 1e-12) {
+    // Relative test (an absolute one depends on the body's mass and size): N* is a Φ⁻¹-orthogonal
+    // projector (Φ⁻¹N* = Φ⁻¹ − J*ᵀΛ*J* is symmetric), so GΦ⁻¹Gᵀ / gΦ⁻¹gᵀ ∈ [0, 1] is the share of
+    // the moment's torque authority the tasks leave. |Ḡ| grows as 1/√(GΦ⁻¹Gᵀ): below the tolerance
+    // G is rounding noise and m̃ would need 1/√tol = 10⁶ times the torque it needs with no tasks.
+    if (GPhiG > kMomentAuthorityTolerance * gPhig) {
       w.Gbar = w.tau_null / GPhiG;
       // τ_null = Ḡ m̃ + (I − Ḡ G) τ_post
       const double m_tilde = m_z_task - m_d;
       w.tau_null = w.tau_post - w.Gbar * w.G.dot(w.tau_post) + w.Gbar * m_tilde;
     } else {
       w.tau_null = w.tau_post;
+      result_.moment_level_dropped = true;
     }
   } else {
     w.tau_null = w.tau_post;
@@ -334,8 +371,16 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   w.applyNstarT(w.tau_null, w.tau_proj);
   result_.tau = w.tau_task + w.tau_proj;
 
-  if (ref.support == Support::Double) distributeLoad(w, ref);
+  if (ref.support == Support::Double) {
+    result_.status = distributeLoad(w, ref);
+    if (result_.status != ControlStatus::Ok) return result_;
+  }
 
+  // Before the limits: clipping would turn ±∞ into ±limit and hide it (NaN would pass through).
+  if (!result_.tau.allFinite()) {
+    result_.status = ControlStatus::NonFinite;
+    return result_;
+  }
   // Torque limits.
   result_.saturated = 0;
   for (int i = 0; i < k_; ++i) {
@@ -344,10 +389,6 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
       result_.tau[i] = std::clamp(result_.tau[i], -lim, lim);
       ++result_.saturated;
     }
-  }
-  if (!result_.tau.allFinite()) {
-    result_.status = ControlStatus::NonFinite;
-    return result_;
   }
 
   // Predicted contact wrench for the torque actually applied (eq. 3).

@@ -62,6 +62,11 @@ struct TaskReference {
 };
 
 // Why a tick could not produce torques.
+//   SingularContact: Λ_c⁻¹, J_c1,base, H, C Cᵀ or WᵀW of the contact space (ContactSpace::compute),
+//     or the double-support load-distribution normal matrix, failed its relative pivot test.
+//   SingularTask: Λ*⁻¹ failed WholeBodyController::taskPivotTolerance() (a task lost rank, e.g.
+//     the pelvis height with straight knees).
+//   NonFinite: τ before the torque limits, or an input of the load distribution, is not finite.
 enum class ControlStatus { Ok = 0, SingularContact, SingularTask, NonFinite };
 
 // What one tick produced.
@@ -77,9 +82,15 @@ struct ControlResult {
   double err_pelvis_ori = 0.0, err_torso_ori = 0.0, err_head_ori = 0.0, err_pelvis_z = 0.0;
   // Number of joints whose torque was clipped to its limit this tick.
   int saturated = 0;
-  // True when the foot-moment level was wanted (single support, limited) but dropped.
+  // Smallest over largest pivot of Λ*⁻¹'s pivoted Cholesky (LDLT) this tick, dimensionless; 0 if
+  // the contact space failed first (see taskPivotTolerance()).
+  double task_pivot_ratio = 0.0;
+  // True on a tick where the moment level was wanted (single support, policy limited) but dropped
+  // because G Φ⁻¹ Gᵀ was negligible (the torques cannot change m_z outside the tasks).
   bool moment_level_dropped = false;
-  // Per actuated joint (k): 1 while inside its range-keeping margin, else 0.
+  // Per actuated joint (k): 1 if the joint is inside its range_margin of a range limit on this
+  // tick (the range-keeping spring acts on it), else 0. Filled by the posture level, so a tick
+  // that returns SingularContact or SingularTask leaves the previous tick's flags.
   Eigen::VectorXi in_range_margin;
   // Ok, or why not.
   ControlStatus status = ControlStatus::Ok;
@@ -94,6 +105,8 @@ class WholeBodyController {
   // `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric bounds;
   // `range_margin` (k, rad): within this distance of a range limit the posture level pushes the
   // joint back (0 = off; meant for joints no task holds, i.e. the arms).
+  // Throws std::invalid_argument if a q_nominal[i] with range_margin[i] > 0 lies inside its margin
+  // (below q_lo + margin or above q_hi − margin): the spring would act from the first tick on.
   WholeBodyController(const robot::RobotView& robot, const FrameIds& ids, const Eigen::VectorXd& q_nominal,
                       const Eigen::VectorXd& torque_limit, const Eigen::VectorXd& range_margin, const Gains& gains);
   ~WholeBodyController();
@@ -110,6 +123,16 @@ class WholeBodyController {
   const Eigen::VectorXd& rangeMargin() const { return range_margin_; }
   // The contact space of the last tick's support mode (for tests and diagnostics).
   const ContactSpace& contactSpace(Support s) const;
+  // Relative pivot tolerance of Λ*⁻¹ (m×m; LDLT pivots, see choleskyPivotRatio): a smaller ratio
+  // gives SingularTask. It is the contact space's tolerance, and physically far past any motor:
+  // near a rank loss (straight knees) the task torque grows as c·a/√ratio, with a the acceleration
+  // asked along the weak direction (m/s²) and c ≈ 0.17 N·m/(m/s²) in double and 0.11 in single
+  // support (measured at knees 1e-6…1e-3 rad, the state of tests/wbc/near_singular_test.cpp).
+  // At 1e-9, a = 1 m/s² already needs 3.6e3…5.4e3 N·m, 15…22 times the strongest motor (250 N·m);
+  // that motor is reached near 2e-7…5e-7. The walks of `reproduce` stay at ratios ≥ 2e-5 (single
+  // support) and ≥ 2e-4 (double). Above the tolerance, torques beyond the limits are clipped and
+  // counted in ControlResult::saturated.
+  static constexpr double taskPivotTolerance() { return ContactSpace::conditionTolerance(); }
   // Task rows of a support mode: 12 in double support, 18 in single support.
   static int taskRows(Support s) { return s == Support::Double ? 12 : 18; }
   // Stacked task Jacobian J (m×n), J̇q̇ (m) and commanded ẍ_ref (m) of the last tick in mode s.
@@ -128,7 +151,8 @@ class WholeBodyController {
   // Fills J, J̇q̇, ẍ_ref and the errors for the tasks of mode s.
   void buildTasks(ModeWorkspace& w, const TaskReference& ref);
   // Adds a double-support internal-force torque that moves the load toward the desired share.
-  void distributeLoad(ModeWorkspace& w, const TaskReference& ref);
+  // Returns Ok, or why its 6×6 normal matrix could not be factored (τ is then unchanged).
+  ControlStatus distributeLoad(ModeWorkspace& w, const TaskReference& ref);
 
   const robot::RobotView& robot_;
   FrameIds ids_;
@@ -137,6 +161,8 @@ class WholeBodyController {
   Eigen::VectorXd q_lo_, q_hi_, range_margin_;
   // Range keeping in the posture level: stiffness (1/s²) and damping (1/s) inside the margin.
   static constexpr double kLimitStiffness = 400.0, kLimitDamping = 40.0;
+  // The moment level is dropped when G Φ⁻¹ Gᵀ < this × g Φ⁻¹ gᵀ (dimensionless; see compute()).
+  static constexpr double kMomentAuthorityTolerance = 1e-12;
   Gains gains_;
   FootMomentPolicy moment_policy_;
   int n_, k_;
