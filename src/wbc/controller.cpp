@@ -124,7 +124,8 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
     if (m->jnt_limited[joint]) q_lo_[i] = m->jnt_range[2 * joint], q_hi_[i] = m->jnt_range[2 * joint + 1];
   }
   // A nominal posture inside a range margin would have the range-keeping spring fight the posture
-  // level from the first tick on.
+  // level from the first tick on. Both come from armswing's own model and code, not from the
+  // user, so this is an internal invariant (std::logic_error, exit 3), not bad input.
   for (int i = 0; i < k_; ++i) {
     const double margin = range_margin_[i];
     if (!(margin > 0.0)) continue;
@@ -134,7 +135,7 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, const Fr
           << "): nominal angle " << q_nominal_[i] << " rad lies inside its range margin " << margin
           << " rad of the range [" << q_lo_[i] << ", " << q_hi_[i] << "] rad; allowed: ["
           << q_lo_[i] + margin << ", " << q_hi_[i] - margin << "] rad";
-      throw std::invalid_argument(msg.str());
+      throw std::logic_error(msg.str());
     }
   }
 }

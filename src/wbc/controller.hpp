@@ -105,7 +105,7 @@ class WholeBodyController {
   // `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric bounds;
   // `range_margin` (k, rad): within this distance of a range limit the posture level pushes the
   // joint back (0 = off; meant for joints no task holds, i.e. the arms).
-  // Throws std::invalid_argument if a q_nominal[i] with range_margin[i] > 0 lies inside its margin
+  // Throws std::logic_error if a q_nominal[i] with range_margin[i] > 0 lies inside its margin
   // (below q_lo + margin or above q_hi − margin): the spring would act from the first tick on.
   WholeBodyController(const robot::RobotView& robot, const FrameIds& ids, const Eigen::VectorXd& q_nominal,
                       const Eigen::VectorXd& torque_limit, const Eigen::VectorXd& range_margin, const Gains& gains);

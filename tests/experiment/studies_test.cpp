@@ -71,8 +71,9 @@ TEST(Studies, ArmSwingFallsAsTheAllowedMomentGrows) {
     return p["shoulder_stride_range_left_deg"].get<double>() + p["shoulder_stride_range_right_deg"].get<double>();
   };
   EXPECT_GT(swing(points[0]), 10.0 * swing(points[6]));
-  // M = 0 → 1 N·m: the whole-steady-state range rises (146.4° → 150.1°: the first strides swing
-  // wider at M = 1), by less than 5 %; per stride the swing already falls (128.6° → 127.5°).
+  // M = 0 → 1 N·m: the whole-steady-state range need not fall, as the first strides swing wider
+  // at M = 1 (151.9° → 151.5° with the 20° standing elbow; it rose 146.4° → 150.1° with 10°), but
+  // stays within 5 %; per stride the swing falls (132.3° → 130.6°).
   EXPECT_LE(swing(points[1]), 1.05 * swing(points[0]));
   double last_swing = 1e9, last_stride = 1e9, last_moment = -1.0;
   for (size_t i = 0; i < points.size(); ++i) {
@@ -83,7 +84,9 @@ TEST(Studies, ArmSwingFallsAsTheAllowedMomentGrows) {
     // non-decreasing moment (all level off once the limit exceeds the free walk's peak moment);
     // 0.05° / 0.005 N·m absorb the last digits of those plateaus.
     EXPECT_LE(strideSwing(p), last_stride + 0.05) << p.dump();
-    if (i >= 2) EXPECT_LE(swing(p), last_swing + 0.05) << p.dump();
+    if (i >= 2) {
+      EXPECT_LE(swing(p), last_swing + 0.05) << p.dump();
+    }
     EXPECT_GE(moment, last_moment - 0.005) << p.dump();
     last_swing = swing(p), last_stride = strideSwing(p), last_moment = moment;
   }

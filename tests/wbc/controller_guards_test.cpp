@@ -195,7 +195,9 @@ TEST(ControllerGuards, ConstructorRefusesANominalAngleInsideItsRangeMargin) {
   try {
     wbc::WholeBodyController c(*rig.view, rig.ids, q, rig.torque_limit, rig.range_margin, wbc::Gains{});
     FAIL() << "accepted a nominal angle inside the range margin";
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::logic_error& e) {
+    // An internal invariant (the model's own pose), not bad input.
+    EXPECT_EQ(dynamic_cast<const std::invalid_argument*>(&e), nullptr);
     const std::string what = e.what();
     EXPECT_NE(what.find("joint " + std::to_string(elbow)), std::string::npos) << what;
     EXPECT_NE(what.find("nominal angle 0.1 rad"), std::string::npos) << what;
@@ -206,7 +208,7 @@ TEST(ControllerGuards, ConstructorRefusesANominalAngleInsideItsRangeMargin) {
   q = rig.q_nom;
   q[shoulder_add] = 0.4;
   EXPECT_THROW(wbc::WholeBodyController(*rig.view, rig.ids, q, rig.torque_limit, rig.range_margin, wbc::Gains{}),
-               std::invalid_argument);
+               std::logic_error);
   // Without a margin the same nominal angles are allowed.
   q[elbow] = 0.1;
   EXPECT_NO_THROW(wbc::WholeBodyController(*rig.view, rig.ids, q, rig.torque_limit,
