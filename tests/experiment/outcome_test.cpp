@@ -65,6 +65,20 @@ TEST(Outcomes, AFallBeforeTheSteadyStateHasNullMeasuresAndItsTime) {
   fs::remove_all(out);
 }
 
+TEST(Outcomes, AWalkMujocoResetsReportsTheTimeItReached) {
+  // On friction 0.1 the dynamic zero-moment walk's feet slide until MuJoCo finds the state
+  // unstable and resets its data (time 0): the summary must keep the time the walk reached.
+  const fs::path out = tempOut("reset");
+  const RunSummary s =
+      runWalk(loadConfig(preset("dynamic"), {"control.foot_moment=zero", "ground.friction=0.1"}), out.string(), false);
+  ASSERT_EQ(s.status, "failed") << s.reason;
+  ASSERT_NE(s.reason.find("MuJoCo"), std::string::npos) << s.reason;
+  EXPECT_GT(s.sim_time, 2.0) << s.reason;
+  EXPECT_NE(s.reason.find(std::to_string(s.sim_time).substr(0, 4)), std::string::npos) << s.sim_time << " " << s.reason;
+  EXPECT_TRUE(summaryOf(out)["steady_state"]["shoulder_flex_range_deg"]["left"].is_null());
+  fs::remove_all(out);
+}
+
 TEST(Outcomes, AFinishedWalkHasValidMeasuresPerStrideToo) {
   const fs::path out = tempOut("finished");
   const RunSummary s = runWalk(loadConfig(preset("dynamic"), {"gait.steps=8"}), out.string(), false);
@@ -94,13 +108,14 @@ TEST(Outcomes, AWalkTooShortForASteadyStateSaysSo) {
 }
 
 TEST(Outcomes, AnInfeasiblePlanIsNotWalkedUnlessForced) {
-  // 0.55 m steps every 0.5 s: the dry run's centre of pressure leaves the stance sole.
-  const fs::path out = tempOut("long_steps");
-  const std::string walk = "walk --config " + preset("dynamic") + " --set gait.steps=6 --set gait.step_length=0.55 --out " +
+  // 0.45 m steps every 0.4 s: the dry run's centre of pressure leaves the stance sole.
+  const fs::path out = tempOut("fast_steps");
+  const std::string walk = "walk --config " + preset("dynamic") +
+                           " --set gait.steps=6 --set gait.step_length=0.45 --set gait.half_period=0.4 --out " +
                            out.string();
   const auto [text, status] = armswing(walk);
   EXPECT_EQ(status, 1) << text;
-  for (const char* words : {"infeasible", "cannot be walked", "outside the", "gait.step_length", "--force"}) {
+  for (const char* words : {"infeasible", "cannot be walked", "outside the stance sole", "gait.step_length", "--force"}) {
     EXPECT_NE(text.find(words), std::string::npos) << words << "\n" << text;
   }
   const nlohmann::json j = summaryOf(out);
@@ -116,6 +131,22 @@ TEST(Outcomes, AnInfeasiblePlanIsNotWalkedUnlessForced) {
   EXPECT_EQ(f["status"], "fell") << forced_text;
   EXPECT_EQ(f["plan"]["walked_with_force"], true);
   EXPECT_TRUE(fs::exists(out / "timeseries.csv"));
+  fs::remove_all(out);
+}
+
+TEST(Outcomes, APlanWhoseDryRunStopsIsInfeasible) {
+  // 0.52 m steps every 0.4 s: the controller's dry run of the plan reaches a singular task.
+  const fs::path out = tempOut("dry_run_stops");
+  const auto [text, status] = armswing("walk --config " + preset("dynamic") +
+                                       " --set gait.steps=6 --set gait.step_length=0.52 --set gait.half_period=0.4 --out " +
+                                       out.string());
+  EXPECT_EQ(status, 1) << text;
+  EXPECT_NE(text.find("dry run of it stopped: singular"), std::string::npos) << text;
+  const nlohmann::json j = summaryOf(out);
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_FALSE(j["plan"]["dry_run_failure"].get<std::string>().empty());
+  // A dry run that stopped has no CoP error to offer (it would have looked "better" before).
+  EXPECT_TRUE(j["plan"]["cop_error_max_m"].is_null());
   fs::remove_all(out);
 }
 
