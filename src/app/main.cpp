@@ -231,7 +231,7 @@ int cmdSweep(const std::string& config_path, const std::vector<std::string>& set
   }
   // A point that falls is data: the sweep itself succeeded.
   if (not_finished > 0) {
-    std::printf("  %d of %zu points did not finish (marked **); their steady-state measures are empty\n", not_finished,
+    std::printf("  %d of %zu points did not finish (marked **; n/a: no steady state went by)\n", not_finished,
                 table.size());
   }
   return 0;
@@ -290,8 +290,9 @@ int main(int argc, char** argv) {
 
   std::string sweep_out = "runs/sweep", vary;
   CLI::App* swp = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value. A point "
-                                              "that falls or fails is data: it is marked in the table (status, empty "
-                                              "steady-state measures) and the sweep still exits 0");
+                                              "that falls, fails or is infeasible is data: it is marked in the table (its "
+                                              "status and reason; empty measures where it had no steady state) and the "
+                                              "sweep still exits 0");
   swp->add_option("--config", config_path, "YAML config file")->check(CLI::ExistingFile);
   swp->add_option("--vary", vary, "key=v1,v2,... e.g. control.foot_moment_limit=0,2,5,10")->required();
   swp->add_option("--set", sets, "Override a config key for every point: key=value (repeatable)");

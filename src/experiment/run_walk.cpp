@@ -66,7 +66,8 @@ void writeRow(std::FILE* f, const TickRecord& r) {
                r.wrench_meas[1].f_W.z(), r.wrench_pred[0][2], r.wrench_pred[1][2], r.wrench_meas[0].p_W_cop.x(),
                r.wrench_meas[0].p_W_cop.y(), r.wrench_meas[1].p_W_cop.x(), r.wrench_meas[1].p_W_cop.y(), c.err_com,
                c.err_swing_pos, c.err_pelvis_ori * kRadToDeg, c.err_torso_ori * kRadToDeg,
-               c.err_head_ori * kRadToDeg, c.err_pelvis_z, c.err_swing_ori * kRadToDeg, c.saturated, r.joint_limits_active, r.f_W_push.x(), r.f_W_push.y());
+               c.err_head_ori * kRadToDeg, c.err_pelvis_z, c.err_swing_ori * kRadToDeg, c.saturated,
+               r.joint_limits_active, r.f_W_push.x(), r.f_W_push.y());
 }
 
 // The error for a file of the run directory that could not be written (errno says why).
@@ -100,7 +101,6 @@ void publish(const fs::path& staging, const fs::path& out_dir) {
   }
   fs::rename(staging, out_dir);
 }
-
 
 // Walks the session to its end, writing timeseries.csv and qpos.csv into `staging` and the
 // measures into `s` (all but the plan's, which the caller sets, and the wall time).
@@ -146,7 +146,7 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
     head.add(c.err_head_ori * kRadToDeg);
     for (int i = 0; i < nu; ++i) {
       peak[i] = std::max(peak[i], std::abs(c.tau[i]));
-      if (margin[i] > 0.0 && c.in_range_margin.size() == nu && c.in_range_margin[i]) ++margin_ticks[i];
+      if (c.in_range_margin[i]) ++margin_ticks[i];
     }
     if (c.saturated > 0) ++s.saturated_ticks;
     if (r.joint_limits_active > 0) ++s.joint_limit_ticks;

@@ -183,7 +183,8 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
     }
     plan_check_ = check;
     best = gp;
-    if (iter == kZmpCorrectionIterations || !check.failure.empty()) break;
+    // Nothing to correct by once the dry run stopped or its CoP error is not finite.
+    if (iter == kZmpCorrectionIterations || !std::isfinite(check.cop_error_max_m)) break;
     gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
     for (size_t k = 0; k < error.size(); ++k) gp.zmp_offset[k] -= error[k];
     plan_ = std::make_unique<gait::GaitPlan>(gp);
@@ -259,8 +260,10 @@ std::vector<Eigen::Vector2d> WalkSession::dryRun(const mjtNum* qpos0, PlanCheck&
       }
       const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
       error.push_back(cop - sample_.p_W_zmp);
-      error_max = std::max(error_max, error.back().norm());
-      const double outside = gait::distanceOutsideHull(cop, corners);
+      // A CoP that is not finite (no vertical load) is infinitely wrong, not silently skipped.
+      const double inf = std::numeric_limits<double>::infinity();
+      error_max = cop.allFinite() ? std::max(error_max, error.back().norm()) : inf;
+      const double outside = cop.allFinite() ? gait::distanceOutsideHull(cop, corners) : inf;
       if (outside > check.cop_outside_max_m) {
         check.cop_outside_max_m = outside;
         check.t_outside_max = t;
