@@ -13,7 +13,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "app/cli_parse.hpp"
+#include "cli/cli_parse.hpp"
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
 #include "experiment/run_walk.hpp"
@@ -27,9 +27,9 @@ using namespace armswing;
 
 namespace {
 
-using armswing::app::kExitBadInput;
-using armswing::app::kExitInternalError;
-using armswing::app::kExitInterrupted;
+using armswing::cli::kExitBadInput;
+using armswing::cli::kExitInternalError;
+using armswing::cli::kExitInterrupted;
 
 // `armswing walk`: one walk from a config.
 int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets, const std::string& out_dir,
@@ -308,9 +308,9 @@ int main(int argc, char** argv) {
   view->allow_extras();
   view->set_help_flag();
 
-  if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
+  if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
-  return armswing::app::runCommand("armswing", [&] {
+  return armswing::cli::runCommand("armswing", [&] {
     if (*walk) return cmdWalk(config_path, sets, out_dir, force);
     if (*mdl) return cmdModel(sets, model_out);
     if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs, !no_report);

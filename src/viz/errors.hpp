@@ -7,7 +7,7 @@
 namespace armswing::viz {
 
 // Bad input: a missing or malformed run directory or file, a bad option value (the CLI exits 2,
-// as for every std::invalid_argument: app::runCommand).
+// as for every std::invalid_argument: cli::runCommand).
 class InputError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <unistd.h>
 
-#include "app/cli_parse.hpp"
+#include "cli/cli_parse.hpp"
 #include "sim/mujoco_support.hpp"
 #include "viz/renderer.hpp"
 
@@ -64,10 +64,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
 
-  if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
+  if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
   const auto start = std::chrono::steady_clock::now();
-  return armswing::app::runCommand("armswing_render", [&] {
+  return armswing::cli::runCommand("armswing_render", [&] {
     if (*snap) {
       const std::string path = out.empty() ? inRunDir(run_dir, "snapshots.png") : out;
       const viz::SupportPhase s = viz::renderSnapshots(run_dir, path, width, height);

@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "app/cli_parse.hpp"
+#include "cli/cli_parse.hpp"
 #include "experiment/config.hpp"
 #include "sim/mujoco_support.hpp"
 #include "viz/errors.hpp"
@@ -60,9 +60,9 @@ int main(int argc, char** argv) {
              "against simulation time.\nExit status: 0 ok, 1 no display / OpenGL / screenshot timeout, 2 bad input, 3 internal "
              "error (a bug).");
 
-  if (const auto status = armswing::app::parseCommandLine(app, argc, argv)) return *status;
+  if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
-  return armswing::app::runCommand("armswing_view", [&] {
+  return armswing::cli::runCommand("armswing_view", [&] {
     if (shots.size() != at.size()) {
       throw viz::InputError("give one --at SECONDS per --screenshot FILE (" + std::to_string(shots.size()) +
                             " screenshots, " + std::to_string(at.size()) + " times)");

@@ -1,7 +1,7 @@
 // The command line as a user meets it: bad input stops with exit status 2 and a message naming
 // the key, the value and what is allowed, and leaves nothing in --out; a bug stops with 3;
 // `armswing model` writes a model MuJoCo loads.
-#include "app/cli_parse.hpp"
+#include "cli/cli_parse.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -16,7 +16,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace app = armswing::app;
+namespace cli = armswing::cli;
 namespace experiment = armswing::experiment;
 
 // Output (stdout + stderr) and exit status of a shell command.
@@ -194,22 +194,22 @@ TEST(Cli, HelpNamesTheExitStatuses) {
   EXPECT_NE(r.output.find("3 internal error (a bug, not your input"), std::string::npos) << r.output;
 }
 
-// Exit status and stderr of app::runCommand running `command`.
+// Exit status and stderr of cli::runCommand running `command`.
 Result runCaught(const std::function<int()>& command) {
   testing::internal::CaptureStderr();
-  const int status = app::runCommand("armswing", command);
+  const int status = cli::runCommand("armswing", command);
   return {testing::internal::GetCapturedStderr(), status};
 }
 
 TEST(Cli, LogicErrorIsAnInternalErrorNotBadInput) {
   const Result bug = runCaught([]() -> int { throw std::logic_error("no joint elbow_x"); });
-  EXPECT_EQ(bug.status, app::kExitInternalError);
+  EXPECT_EQ(bug.status, cli::kExitInternalError);
   EXPECT_EQ(bug.status, 3);
   EXPECT_EQ(bug.output, "armswing: internal error (a bug, not your input): no joint elbow_x\n");
   EXPECT_EQ(runCaught([]() -> int { throw std::out_of_range("vector::at"); }).status, 3);
   // std::invalid_argument is a std::logic_error too, but it is bad input.
   const Result bad = runCaught([]() -> int { throw std::invalid_argument("--jobs -1"); });
-  EXPECT_EQ(bad.status, app::kExitBadInput);
+  EXPECT_EQ(bad.status, cli::kExitBadInput);
   EXPECT_EQ(bad.output, "armswing: bad input: --jobs -1\n");
   EXPECT_EQ(runCaught([]() -> int { throw experiment::ConfigError("gait.steps"); }).status, 2);
   EXPECT_EQ(runCaught([]() -> int { throw std::runtime_error("cannot write"); }).status, 1);

@@ -1,4 +1,5 @@
-// Command-line parsing shared by the executables (armswing, armswing_render, armswing_view):
+// Command-line parsing shared by the executables (armswing, armswing_render, armswing_view), in a
+// room of its own below both app/ and viz/ so that neither includes the other:
 // CLI11's parse with the project's exit statuses (a parse error says what the user likely meant),
 // and the catch chain that turns what a command throws into a message and an exit status.
 #pragma once
@@ -16,7 +17,7 @@
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
 
-namespace armswing::app {
+namespace armswing::cli {
 
 // Exit status for bad input on the command line or in a config.
 inline constexpr int kExitBadInput = 2;
@@ -127,4 +128,4 @@ inline int runCommand(const std::string& program, const std::function<int()>& co
   }
 }
 
-}  // namespace armswing::app
+}  // namespace armswing::cli
