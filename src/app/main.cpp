@@ -16,6 +16,7 @@
 #include "cli/cli_parse.hpp"
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
+#include "experiment/log_columns.hpp"
 #include "experiment/run_walk.hpp"
 #include "experiment/studies.hpp"
 #include "model/human_model.hpp"
@@ -141,6 +142,16 @@ int cmdView(const std::vector<std::string>& args) {
   ::execv(binary.c_str(), argv.data());
   std::fprintf(stderr, "armswing: cannot run %s: %s\n", binary.c_str(), std::strerror(errno));
   return 1;
+}
+
+// `armswing columns`: the timeseries.csv columns as a Markdown table or one name per line.
+int cmdColumns(const std::string& format) {
+  if (format == "names") {
+    for (const experiment::LogColumn& c : experiment::logColumns()) std::printf("%s\n", c.name);
+  } else {
+    std::fputs(experiment::logColumnsMarkdown().c_str(), stdout);
+  }
+  return 0;
 }
 
 // Number of walks to run at once: the machine's cores unless --jobs says otherwise.
@@ -308,6 +319,13 @@ int main(int argc, char** argv) {
   view->allow_extras();
   view->set_help_flag();
 
+  std::string columns_format = "markdown";
+  CLI::App* cols = app.add_subcommand("columns", "List the columns of a walk's timeseries.csv: name, unit and meaning "
+                                                 "(the table the CSV writer, the README and plots.py share)");
+  cols->add_option("--format", columns_format, "markdown (a table) or names (one per line)")
+      ->check(CLI::IsMember({"markdown", "names"}))
+      ->capture_default_str();
+
   if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
   return armswing::cli::runCommand("armswing", [&] {
@@ -317,6 +335,7 @@ int main(int argc, char** argv) {
     if (*rpt) return cmdReport(report_dir, !report_no_video);
     if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
     if (*view) return cmdView(view->remaining());
+    if (*cols) return cmdColumns(columns_format);
     return 0;
   });
 }

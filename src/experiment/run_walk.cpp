@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "experiment/interrupt.hpp"
+#include "experiment/log_columns.hpp"
 #include "experiment/walk_session.hpp"
 
 namespace armswing::experiment {
@@ -28,47 +29,6 @@ struct Rms {
   void add(double x) { sum += x * x, ++count; }
   double value() const { return count ? std::sqrt(sum / count) : 0.0; }
 };
-
-const char* supportName(gait::Support s) {
-  switch (s) {
-    case gait::Support::Left: return "left";
-    case gait::Support::Right: return "right";
-    default: return "double";
-  }
-}
-
-// The CSV header; writeRow() prints the columns in this order.
-const char* kHeader =
-    "time,support,step,com_x,com_y,com_z,com_ref_x,com_ref_y,zmp_ref_x,zmp_ref_y,"
-    "foot_l_x,foot_l_y,foot_l_z,foot_r_x,foot_r_y,foot_r_z,foot_l_yaw,foot_r_yaw,pelvis_z,"
-    "shoulder_flex_l,shoulder_flex_r,hip_flex_l,hip_flex_r,"
-    "moment_z_l,moment_z_r,moment_z_pred_l,moment_z_pred_r,moment_z_free_l,moment_z_free_r,"
-    "force_z_l,force_z_r,force_z_pred_l,force_z_pred_r,cop_l_x,cop_l_y,cop_r_x,cop_r_y,"
-    "err_com,err_swing_foot,err_pelvis_ori,err_chest_ori,err_head_ori,err_pelvis_z,err_swing_ori,"
-    "saturated,joint_limits,push_x,push_y\n";
-
-void writeRow(std::FILE* f, const TickRecord& r) {
-  const wbc::ControlResult& c = *r.control;
-  std::fprintf(f,
-               "%.4f,%s,%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
-               "%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.5f,%.5f,%.6f,"
-               "%.4f,%.4f,%.4f,%.4f,"
-               "%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,"
-               "%.3f,%.3f,%.3f,%.3f,%.5f,%.5f,%.5f,%.5f,"
-               "%.6f,%.6f,%.5f,%.5f,%.5f,%.6f,%.5f,%d,%d,%.1f,%.1f\n",
-               r.time, supportName(r.support), r.step_index, r.p_W_com.x(), r.p_W_com.y(), r.p_W_com.z(),
-               r.p_W_com_ref.x(), r.p_W_com_ref.y(), r.p_W_zmp_ref.x(), r.p_W_zmp_ref.y(), r.p_W_sole[0].x(),
-               r.p_W_sole[0].y(), r.p_W_sole[0].z(), r.p_W_sole[1].x(), r.p_W_sole[1].y(), r.p_W_sole[1].z(),
-               r.yaw_foot[0] * kRadToDeg, r.yaw_foot[1] * kRadToDeg, r.z_W_pelvis, r.shoulder_flex[0] * kRadToDeg,
-               r.shoulder_flex[1] * kRadToDeg, r.hip_flex[0] * kRadToDeg, r.hip_flex[1] * kRadToDeg,
-               r.wrench_meas[0].m_W_sole.z(), r.wrench_meas[1].m_W_sole.z(), r.wrench_pred[0][5], r.wrench_pred[1][5],
-               r.wrench_meas[0].m_z_free, r.wrench_meas[1].m_z_free, r.wrench_meas[0].f_W.z(),
-               r.wrench_meas[1].f_W.z(), r.wrench_pred[0][2], r.wrench_pred[1][2], r.wrench_meas[0].p_W_cop.x(),
-               r.wrench_meas[0].p_W_cop.y(), r.wrench_meas[1].p_W_cop.x(), r.wrench_meas[1].p_W_cop.y(), c.err_com,
-               c.err_swing_pos, c.err_pelvis_ori * kRadToDeg, c.err_torso_ori * kRadToDeg,
-               c.err_head_ori * kRadToDeg, c.err_pelvis_z, c.err_swing_ori * kRadToDeg, c.saturated,
-               r.joint_limits_active, r.f_W_push.x(), r.f_W_push.y());
-}
 
 // The error for a file of the run directory that could not be written (errno says why).
 std::runtime_error writeError(const std::string& file, const std::string& out_dir) {
@@ -108,7 +68,7 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
           ArmSwingAccumulator& arm_swing, RunSummary& s) {
   std::FILE* csv = std::fopen((staging / "timeseries.csv").c_str(), "w");
   if (!csv) throw writeError("timeseries.csv", out_dir);
-  std::fputs(kHeader, csv);
+  writeLogHeader(csv);
   // qpos.csv: the full configuration at the same instants, for replay and rendering.
   std::FILE* qcsv = std::fopen((staging / "qpos.csv").c_str(), "w");
   if (!qcsv) {
@@ -153,7 +113,7 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
     if (c.moment_level_dropped) ++s.moment_level_dropped_ticks;
     arm_swing.add(r);
     if (ticks % log_every == 0) {
-      writeRow(csv, r);
+      writeLogRow(csv, r);
       const mjtNum* q = session.robot().data()->qpos;
       std::fprintf(qcsv, "%.4f", r.time);
       for (int i = 0; i < m->nq; ++i) std::fprintf(qcsv, ",%.7f", q[i]);

@@ -173,7 +173,7 @@ TEST(Cli, SweepBadVaryValueNamesTheVary) {
 
 TEST(Cli, UnknownSubcommandIsNamedWithTheRealOnes) {
   const std::string output = expectBadInput(
-      "run --config x.yaml", "unknown subcommand 'run'; allowed: walk, model, reproduce, report, sweep, view");
+      "run --config x.yaml", "unknown subcommand 'run'; allowed: walk, model, reproduce, report, sweep, view, columns");
   EXPECT_EQ(output.find("A subcommand is required"), std::string::npos) << output;
   expectBadInput("wlak", "unknown subcommand 'wlak' (did you mean 'walk'?)");
 }

@@ -1,0 +1,126 @@
+#include "experiment/log_columns.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace armswing::experiment {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// The contact schedule's name.
+const char* supportName(const TickRecord& r) {
+  switch (r.support) {
+    case gait::Support::Left: return "left";
+    case gait::Support::Right: return "right";
+    default: return "double";
+  }
+}
+
+// The controller's result of a tick.
+const wbc::ControlResult& ctl(const TickRecord& r) { return *r.control; }
+
+using R = const TickRecord&;
+
+// The table. Frames: W (x forward, y left, z up); angles in degrees; the sole centre is each
+// foot's sole reference point; "measured" is from MuJoCo's contacts, "predicted" from the
+// controller (eq. 3).
+const std::array kColumns = {
+    LogColumn{"time", "s", "simulation time (state before the physics step)", 4, [](R r) { return r.time; }},
+    LogColumn{"support", "–", "contact schedule: double, left or right (the stance foot)", 0, nullptr, supportName},
+    LogColumn{"step", "–", "step index (0 before the first step)", 0, [](R r) { return double(r.step_index); }},
+    LogColumn{"com_x", "m", "whole-body centre of mass, W x", 6, [](R r) { return r.p_W_com.x(); }},
+    LogColumn{"com_y", "m", "whole-body centre of mass, W y", 6, [](R r) { return r.p_W_com.y(); }},
+    LogColumn{"com_z", "m", "whole-body centre of mass, W z", 6, [](R r) { return r.p_W_com.z(); }},
+    LogColumn{"com_ref_x", "m", "horizontal COM reference, W x", 6, [](R r) { return r.p_W_com_ref.x(); }},
+    LogColumn{"com_ref_y", "m", "horizontal COM reference, W y", 6, [](R r) { return r.p_W_com_ref.y(); }},
+    LogColumn{"zmp_ref_x", "m", "reference ZMP, W x", 6, [](R r) { return r.p_W_zmp_ref.x(); }},
+    LogColumn{"zmp_ref_y", "m", "reference ZMP, W y", 6, [](R r) { return r.p_W_zmp_ref.y(); }},
+    LogColumn{"foot_l_x", "m", "left sole centre, W x", 6, [](R r) { return r.p_W_sole[0].x(); }},
+    LogColumn{"foot_l_y", "m", "left sole centre, W y", 6, [](R r) { return r.p_W_sole[0].y(); }},
+    LogColumn{"foot_l_z", "m", "left sole centre, W z", 6, [](R r) { return r.p_W_sole[0].z(); }},
+    LogColumn{"foot_r_x", "m", "right sole centre, W x", 6, [](R r) { return r.p_W_sole[1].x(); }},
+    LogColumn{"foot_r_y", "m", "right sole centre, W y", 6, [](R r) { return r.p_W_sole[1].y(); }},
+    LogColumn{"foot_r_z", "m", "right sole centre, W z", 6, [](R r) { return r.p_W_sole[1].z(); }},
+    LogColumn{"foot_l_yaw", "deg", "left foot yaw about W z", 5, [](R r) { return r.yaw_foot[0] * kRadToDeg; }},
+    LogColumn{"foot_r_yaw", "deg", "right foot yaw about W z", 5, [](R r) { return r.yaw_foot[1] * kRadToDeg; }},
+    LogColumn{"pelvis_z", "m", "pelvis (hip-joint midpoint) height, W z", 6, [](R r) { return r.z_W_pelvis; }},
+    LogColumn{"shoulder_flex_l", "deg", "left shoulder flexion, forward positive", 4,
+              [](R r) { return r.shoulder_flex[0] * kRadToDeg; }},
+    LogColumn{"shoulder_flex_r", "deg", "right shoulder flexion, forward positive", 4,
+              [](R r) { return r.shoulder_flex[1] * kRadToDeg; }},
+    LogColumn{"hip_flex_l", "deg", "left hip flexion, forward positive", 4, [](R r) { return r.hip_flex[0] * kRadToDeg; }},
+    LogColumn{"hip_flex_r", "deg", "right hip flexion, forward positive", 4, [](R r) { return r.hip_flex[1] * kRadToDeg; }},
+    LogColumn{"moment_z_l", "N·m", "left foot's vertical moment about its sole centre, measured", 5,
+              [](R r) { return r.wrench_meas[0].m_W_sole.z(); }},
+    LogColumn{"moment_z_r", "N·m", "right foot's vertical moment about its sole centre, measured", 5,
+              [](R r) { return r.wrench_meas[1].m_W_sole.z(); }},
+    LogColumn{"moment_z_pred_l", "N·m", "left foot's vertical moment about its sole centre, predicted", 5,
+              [](R r) { return r.wrench_pred[0][5]; }},
+    LogColumn{"moment_z_pred_r", "N·m", "right foot's vertical moment about its sole centre, predicted", 5,
+              [](R r) { return r.wrench_pred[1][5]; }},
+    LogColumn{"moment_z_free_l", "N·m", "left foot's free moment about its centre of pressure, measured", 5,
+              [](R r) { return r.wrench_meas[0].m_z_free; }},
+    LogColumn{"moment_z_free_r", "N·m", "right foot's free moment about its centre of pressure, measured", 5,
+              [](R r) { return r.wrench_meas[1].m_z_free; }},
+    LogColumn{"force_z_l", "N", "left foot's vertical ground force, measured", 3, [](R r) { return r.wrench_meas[0].f_W.z(); }},
+    LogColumn{"force_z_r", "N", "right foot's vertical ground force, measured", 3, [](R r) { return r.wrench_meas[1].f_W.z(); }},
+    LogColumn{"force_z_pred_l", "N", "left foot's vertical ground force, predicted", 3, [](R r) { return r.wrench_pred[0][2]; }},
+    LogColumn{"force_z_pred_r", "N", "right foot's vertical ground force, predicted", 3, [](R r) { return r.wrench_pred[1][2]; }},
+    LogColumn{"cop_l_x", "m", "left foot's centre of pressure, W x", 5, [](R r) { return r.wrench_meas[0].p_W_cop.x(); }},
+    LogColumn{"cop_l_y", "m", "left foot's centre of pressure, W y", 5, [](R r) { return r.wrench_meas[0].p_W_cop.y(); }},
+    LogColumn{"cop_r_x", "m", "right foot's centre of pressure, W x", 5, [](R r) { return r.wrench_meas[1].p_W_cop.x(); }},
+    LogColumn{"cop_r_y", "m", "right foot's centre of pressure, W y", 5, [](R r) { return r.wrench_meas[1].p_W_cop.y(); }},
+    LogColumn{"err_com", "m", "horizontal COM task error |x_d − x|", 6, [](R r) { return ctl(r).err_com; }},
+    LogColumn{"err_swing_foot", "m", "swing sole position task error (0 in double support)", 6,
+              [](R r) { return ctl(r).err_swing_pos; }},
+    LogColumn{"err_pelvis_ori", "deg", "pelvis orientation task error", 5,
+              [](R r) { return ctl(r).err_pelvis_ori * kRadToDeg; }},
+    LogColumn{"err_chest_ori", "deg", "chest (torso) orientation task error", 5,
+              [](R r) { return ctl(r).err_torso_ori * kRadToDeg; }},
+    LogColumn{"err_head_ori", "deg", "head orientation task error", 5, [](R r) { return ctl(r).err_head_ori * kRadToDeg; }},
+    LogColumn{"err_pelvis_z", "m", "pelvis height task error", 6, [](R r) { return ctl(r).err_pelvis_z; }},
+    LogColumn{"err_swing_ori", "deg", "swing sole orientation task error (0 in double support)", 5,
+              [](R r) { return ctl(r).err_swing_ori * kRadToDeg; }},
+    LogColumn{"saturated", "–", "joints whose torque was clipped to its motor limit", 0,
+              [](R r) { return double(ctl(r).saturated); }},
+    LogColumn{"joint_limits", "–", "joints pressed against a range limit (forces the controller does not model)", 0,
+              [](R r) { return double(r.joint_limits_active); }},
+    LogColumn{"push_x", "N", "external push on the perturb.body, W x (0 outside the push)", 1,
+              [](R r) { return r.f_W_push.x(); }},
+    LogColumn{"push_y", "N", "external push on the perturb.body, W y (0 outside the push)", 1,
+              [](R r) { return r.f_W_push.y(); }},
+};
+
+}  // namespace
+
+std::span<const LogColumn> logColumns() { return kColumns; }
+
+void writeLogHeader(std::FILE* f) {
+  for (size_t i = 0; i < kColumns.size(); ++i) std::fprintf(f, "%s%s", i ? "," : "", kColumns[i].name);
+  std::fputc('\n', f);
+}
+
+void writeLogRow(std::FILE* f, const TickRecord& r) {
+  for (size_t i = 0; i < kColumns.size(); ++i) {
+    const LogColumn& c = kColumns[i];
+    if (i) std::fputc(',', f);
+    if (c.text) {
+      std::fputs(c.text(r), f);
+    } else if (c.decimals == 0) {
+      std::fprintf(f, "%d", static_cast<int>(c.value(r)));
+    } else {
+      std::fprintf(f, "%.*f", c.decimals, c.value(r));
+    }
+  }
+  std::fputc('\n', f);
+}
+
+std::string logColumnsMarkdown() {
+  std::string out = "| column | unit | meaning |\n|---|---|---|\n";
+  for (const LogColumn& c : kColumns) out += std::string("| `") + c.name + "` | " + c.unit + " | " + c.meaning + " |\n";
+  return out;
+}
+
+}  // namespace armswing::experiment
