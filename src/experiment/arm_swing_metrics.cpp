@@ -71,7 +71,7 @@ void ArmSwingAccumulator::add(const TickRecord& r) {
   const bool steady = r.step_index >= first_step_ && r.step_index <= last_step_;
   if (!steady) return;
   if (single) {
-    const double mz = r.wrench_meas[stance].m_W_sole.z(), mz_pred = r.wrench_pred[stance][5];
+    const double mz = r.wrench_meas[stance].m_W_sole.z(), mz_pred = r.wrench_pred[stance][wbc::kWrenchRowMomentZ];
     mz_sum2_ += mz * mz;
     mz_pred_sum2_ += mz_pred * mz_pred;
     mz_peak_ = std::max(mz_peak_, std::abs(mz));

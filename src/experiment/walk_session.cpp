@@ -67,11 +67,12 @@ double swingZmpGain(const mjModel* m, const mjData* d) {
   }
   const double m_leg = m->body_subtreemass[thigh];
   return (m_leg * f * (p_com.z() - p_leg.z()) + I_yy / leg_length) /
-         (m->body_subtreemass[0] * 9.81);
+         (m->body_subtreemass[0] * -m->opt.gravity[2]);
 }
 
+// `gravity`: the model's |g|, m/s².
 gait::GaitParams gaitParams(const Config& c, const Eigen::Vector3d& p_L, const Eigen::Vector3d& p_R,
-                            const Eigen::Vector3d& p_com) {
+                            const Eigen::Vector3d& p_com, double gravity) {
   gait::GaitParams g;
   g.type = c.gait.type == "dynamic" ? gait::GaitType::Dynamic : gait::GaitType::Static;
   g.steps = c.gait.steps;
@@ -83,6 +84,7 @@ gait::GaitParams gaitParams(const Config& c, const Eigen::Vector3d& p_L, const E
   g.stand_time = c.gait.stand_time;
   g.rest_time = c.gait.rest_time;
   g.com_height = p_com.z();
+  g.gravity_mps2 = gravity;
   g.p_W_soleL0 = p_L;
   g.p_W_soleR0 = p_R;
   g.p_W_com0 = p_com.head<2>();
@@ -110,7 +112,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
                                                    std::sqrt(reach * reach - half_step * half_step));
   StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
                         Eigen::Vector3d(0, -0.5 * config.gait.step_width, 0), z_pelvis_ref_};
-  for (int i = 0; i < m->nu; ++i) d->qpos[7 + i] = human_.joints[i].nominal_rad;
+  for (int i = 0; i < m->nu; ++i) d->qpos[robot::kBaseQposDim + i] = human_.joints[i].nominal_rad;
   const double residual = solveStandingPose(m, d, target);
   if (residual > 1e-6) {
     throw ConfigError("gait.leg_extension: value '" + std::to_string(config.gait.leg_extension) +
@@ -123,7 +125,8 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   robot_ = std::make_unique<robot::RobotView>(m);
   robot_->update(d->qpos, d->qvel);
   const std::array<int, 2>& soles = world_->soleSites();
-  gait::GaitParams gp = gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com());
+  gait::GaitParams gp = gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com(),
+                                   -m->opt.gravity[2]);
   gp.swing_zmp_gain = swingZmpGain(m, d);
   plan_ = std::make_unique<gait::GaitPlan>(gp);
   com_start_ = robot_->p_W_com().head<2>();
@@ -152,7 +155,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
                     mj_name2id(m, mjOBJ_BODY, names::kHead)};
   Eigen::VectorXd q_nominal(m->nu), torque_limit(m->nu), range_margin(m->nu);
   for (int i = 0; i < m->nu; ++i) {
-    q_nominal[i] = d->qpos[7 + i];
+    q_nominal[i] = d->qpos[robot::kBaseQposDim + i];
     torque_limit[i] = human_.joints[i].torque_limit_Nm;
     // The arms are in no task: keep them 0.25 rad (14°) off their range limits.
     const std::string& name = human_.joints[i].name;

@@ -44,6 +44,7 @@ void validate(const GaitParams& p) {
           "gait.double_support_ratio", p.double_support_ratio, "(0, 1), exclusive");
   require(p.swing_height >= 0.0 && std::isfinite(p.swing_height), "gait.swing_height",
           p.swing_height, ">= 0 m");
+  require(p.gravity_mps2 > 0.0 && std::isfinite(p.gravity_mps2), "gravity", p.gravity_mps2, "(0, inf)");
   require(p.com_height > 0.0 && std::isfinite(p.com_height), "gait.com_height", p.com_height,
           "> 0 m");
   require(p.stand_time >= 0.0 && std::isfinite(p.stand_time), "gait.stand_time", p.stand_time,
@@ -98,7 +99,7 @@ GaitPlan::GaitPlan(const GaitParams& params) : params_(params) {
           "large enough for at most 1e7 samples over the plan and preview_time");
   const int n_samples = static_cast<int>(n_samples_real);
   const int n_preview = static_cast<int>(n_preview_real);
-  const ZmpPreview preview(p.com_height, p.plan_dt, n_preview);
+  const ZmpPreview preview(p.com_height, p.gravity_mps2, p.plan_dt, n_preview);
   std::vector<double> zmp_x_m, zmp_y_m;
   zmp_x_m.reserve(static_cast<std::size_t>(n_samples + n_preview));
   zmp_y_m.reserve(static_cast<std::size_t>(n_samples + n_preview));
@@ -215,7 +216,7 @@ double GaitPlan::duration() const noexcept { return duration_; }
 Eigen::Vector2d GaitPlan::cartZmp(double t) const noexcept {
   GaitSample s;
   comAt(std::clamp(std::isnan(t) ? 0.0 : t, 0.0, duration_), s);
-  return s.p_W_com - (params_.com_height / 9.81) * s.a_W_com;
+  return s.p_W_com - (params_.com_height / params_.gravity_mps2) * s.a_W_com;
 }
 
 double GaitPlan::plannedDistance() const noexcept {

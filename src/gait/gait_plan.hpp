@@ -31,6 +31,8 @@ struct GaitParams {
   double swing_height = 0.05;
   // COM height used by the ZMP cart-table model, m.
   double com_height = 0.9;
+  // |g| of the model the plan is for (the cart-table model's gravity), m/s².
+  double gravity_mps2 = 9.81;
   // Quiet standing before the first step, s.
   double stand_time = 1.0;
   // Quiet standing after the last step, s.

@@ -11,8 +11,6 @@ namespace armswing::gait {
 
 namespace {
 
-// Gravity used by the cart-table model, m/s^2.
-constexpr double kGravity_mps2 = 9.81;
 // Riccati iteration stops when the largest change is below this fraction of the largest entry.
 constexpr double kRiccatiRelTol = 1e-12;
 // Riccati iteration cap.
@@ -20,17 +18,17 @@ constexpr int kRiccatiMaxIterations = 1000000;
 
 }  // namespace
 
-ZmpPreview::ZmpPreview(double com_height_m, double dt_s, int preview_samples, double q_e,
+ZmpPreview::ZmpPreview(double com_height_m, double gravity_mps2, double dt_s, int preview_samples, double q_e,
                        double r) {
-  if (!(com_height_m > 0.0) || !(dt_s > 0.0) || preview_samples < 0 || !(q_e > 0.0) ||
+  if (!(com_height_m > 0.0) || !(gravity_mps2 > 0.0) || !(dt_s > 0.0) || preview_samples < 0 || !(q_e > 0.0) ||
       !(r > 0.0)) {
-    throw std::invalid_argument("ZmpPreview: need com_height > 0, dt > 0, preview_samples >= 0, "
+    throw std::invalid_argument("ZmpPreview: need com_height > 0, gravity > 0, dt > 0, preview_samples >= 0, "
                                 "q_e > 0 and r > 0");
   }
   const double dt = dt_s;
   a_ << 1.0, dt, dt * dt / 2.0, 0.0, 1.0, dt, 0.0, 0.0, 1.0;
   b_ << dt * dt * dt / 6.0, dt * dt / 2.0, dt;
-  c_ << 1.0, 0.0, -com_height_m / kGravity_mps2;
+  c_ << 1.0, 0.0, -com_height_m / gravity_mps2;
 
   // Augmented (error, state increment) system: [e; dx](k+1) = At [e; dx](k) + Bt du(k).
   Eigen::Matrix4d a_t = Eigen::Matrix4d::Zero();

@@ -14,7 +14,8 @@ class ZmpPreview {
  public:
   // Computes the gains: solves the discrete Riccati equation by iteration (throws
   // std::runtime_error if it does not converge) and the preview gains over preview_samples.
-  ZmpPreview(double com_height_m, double dt_s, int preview_samples, double q_e = 1.0,
+  // `gravity_mps2`: |g| of the model, m/s².
+  ZmpPreview(double com_height_m, double gravity_mps2, double dt_s, int preview_samples, double q_e = 1.0,
              double r = 1e-6);
 
   // Runs the controller from rest at x0_m over n_samples periods tracking zmp_ref_m (sample k

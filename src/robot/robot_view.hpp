@@ -14,6 +14,10 @@
 
 namespace armswing::robot {
 
+// qpos entries of the free-floating base (position 3, quaternion 4); the actuated hinges follow,
+// so actuated joint i is qpos[kBaseQposDim + i] (and qvel[6 + i]).
+inline constexpr int kBaseQposDim = 7;
+
 // Row-major 3×n buffer, the layout mj_jac* writes.
 using Jac3 = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
 

@@ -47,6 +47,10 @@ bool wellConditioned(const Decomposition& dec, double tol) {
   return choleskyPivotRatio(dec) >= tol;
 }
 
+// Rows of a foot's 6-D contact wrench [f; m] (W, at its sole centre): the vertical force f_z and
+// the vertical moment m_z.
+inline constexpr int kWrenchRowForceZ = 2, kWrenchRowMomentZ = 5;
+
 // Contact-space quantities for one contact set (one or two feet, 6 rows each).
 //
 // Reduced coordinates: the first foot's 6 constraints fix the floating base given the actuated

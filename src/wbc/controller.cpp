@@ -318,7 +318,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   // Posture (controller-math.md §4): τ_post = Φ⁺(q̈_post − c_s) on the actuated joints.
   {
     const mjtNum* qpos = robot_.data()->qpos;
-    const Eigen::Map<const Eigen::VectorXd> q_act(qpos + 7, k_);
+    const Eigen::Map<const Eigen::VectorXd> q_act(qpos + robot::kBaseQposDim, k_);
     const auto qd_act = robot_.qvel().tail(k_);
     w.qdd_post = gains_.posture_kp * (q_nominal_ - q_act) - gains_.posture_kd * qd_act;
     // Range keeping: inside range_margin of a joint's range limit, a stiff spring and damper push
@@ -339,7 +339,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   // Stance-foot vertical moment (eqs. 13-17), single support only.
   result_.m_z_task = 0.0;
   if (ref.support != Support::Double && moment_policy_.limited) {
-    const int row = 5;  // world-z moment of the single stance foot
+    const int row = kWrenchRowMomentZ;  // of the single stance foot
     cs.wrenchRow(row, w.g);
     w.applyNstar(w.g, w.G);  // G = g N*ᵀ, stored as a column
     // Ḡ = Φ⁻¹Gᵀ/(GΦ⁻¹Gᵀ): the dynamically consistent inverse of a torque→force map (the same
@@ -402,7 +402,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   } else {
     const int foot = ref.support == Support::Left ? 0 : 1;
     result_.wrench_pred[foot] = w.lambda.segment<6>(0);
-    result_.m_z_pred = w.lambda[5];
+    result_.m_z_pred = w.lambda[kWrenchRowMomentZ];
     if (!moment_policy_.limited) result_.m_z_task = result_.m_z_pred;
   }
   return result_;

@@ -12,6 +12,8 @@ namespace {
 
 // COM height and control period of the usual setting, m and s.
 constexpr double kComHeight_m = 0.9;
+// Standard gravity, m/s².
+constexpr double kGravity_mps2 = 9.81;
 constexpr double kDt_s = 0.005;
 // 1.6 s of preview at 5 ms.
 constexpr int kPreviewSamples = 320;
@@ -22,7 +24,7 @@ double zmpOf(const ZmpPreview& preview, const Eigen::Vector3d& state) {
 }
 
 TEST(ZmpPreview, GainsAreFiniteAndThePreviewGainsDecay) {
-  const ZmpPreview preview(kComHeight_m, kDt_s, kPreviewSamples);
+  const ZmpPreview preview(kComHeight_m, kGravity_mps2, kDt_s, kPreviewSamples);
   EXPECT_GT(preview.riccatiIterations(), 0);
   EXPECT_GT(preview.integralGain(), 0.0);
   EXPECT_TRUE(preview.stateGain().allFinite());
@@ -40,7 +42,7 @@ TEST(ZmpPreview, GainsAreFiniteAndThePreviewGainsDecay) {
 }
 
 TEST(ZmpPreview, StepResponseAnticipatesAndSettles) {
-  const ZmpPreview preview(kComHeight_m, kDt_s, kPreviewSamples);
+  const ZmpPreview preview(kComHeight_m, kGravity_mps2, kDt_s, kPreviewSamples);
   const int n = 2000;
   const int k_step = 1000;
   std::vector<double> ref_m(n, 0.0);
@@ -59,7 +61,7 @@ TEST(ZmpPreview, StepResponseAnticipatesAndSettles) {
 }
 
 TEST(ZmpPreview, StaysAtRestAtAnOffsetStart) {
-  const ZmpPreview preview(kComHeight_m, kDt_s, kPreviewSamples);
+  const ZmpPreview preview(kComHeight_m, kGravity_mps2, kDt_s, kPreviewSamples);
   const std::vector<double> ref_m(100, 3.0);
   const std::vector<Eigen::Vector3d> states = preview.run(3.0, ref_m, 500);
   for (const Eigen::Vector3d& state : states) {
@@ -70,7 +72,7 @@ TEST(ZmpPreview, StaysAtRestAtAnOffsetStart) {
 }
 
 TEST(ZmpPreview, ShortReferenceIsPaddedWithItsLastValue) {
-  const ZmpPreview preview(kComHeight_m, kDt_s, kPreviewSamples);
+  const ZmpPreview preview(kComHeight_m, kGravity_mps2, kDt_s, kPreviewSamples);
   std::vector<double> short_ref_m(400, 0.0);
   std::vector<double> long_ref_m(400 + 2000 + kPreviewSamples, 0.2);
   for (int k = 0; k < 400; ++k) long_ref_m[static_cast<std::size_t>(k)] = 0.0;
@@ -83,11 +85,12 @@ TEST(ZmpPreview, ShortReferenceIsPaddedWithItsLastValue) {
 }
 
 TEST(ZmpPreview, RejectsBadArguments) {
-  EXPECT_THROW(ZmpPreview(0.0, kDt_s, 10), std::invalid_argument);
-  EXPECT_THROW(ZmpPreview(kComHeight_m, 0.0, 10), std::invalid_argument);
-  EXPECT_THROW(ZmpPreview(kComHeight_m, kDt_s, -1), std::invalid_argument);
-  EXPECT_THROW(ZmpPreview(kComHeight_m, kDt_s, 10, 1.0, 0.0), std::invalid_argument);
-  EXPECT_NO_THROW(ZmpPreview(kComHeight_m, kDt_s, 0));
+  EXPECT_THROW(ZmpPreview(0.0, kGravity_mps2, kDt_s, 10), std::invalid_argument);
+  EXPECT_THROW(ZmpPreview(kComHeight_m, kGravity_mps2, 0.0, 10), std::invalid_argument);
+  EXPECT_THROW(ZmpPreview(kComHeight_m, 0.0, kDt_s, 10), std::invalid_argument);
+  EXPECT_THROW(ZmpPreview(kComHeight_m, kGravity_mps2, kDt_s, -1), std::invalid_argument);
+  EXPECT_THROW(ZmpPreview(kComHeight_m, kGravity_mps2, kDt_s, 10, 1.0, 0.0), std::invalid_argument);
+  EXPECT_NO_THROW(ZmpPreview(kComHeight_m, kGravity_mps2, kDt_s, 0));
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ double roundOff(const Eigen::Vector3d& f_W, const Eigen::Vector3d& m_W) {
 TEST(ContactWrench, QuietStanceMatchesPredictionAndCarriesTheWeight) {
   experiment::Config config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml", {});
   experiment::WalkSession session(config);
-  const double weight = session.robot().totalMass() * 9.81;
+  const double weight = session.robot().totalMass() * -session.world().model()->opt.gravity[2];
   // The scale that matters is a centre-of-pressure error of 1 mm, m (1 % of the sole's 0.10 m
   // width; the walks' COM tracking is judged at 1 cm).
   constexpr double kCop_m = 1e-3;
