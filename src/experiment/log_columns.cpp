@@ -78,7 +78,7 @@ const std::array kColumns = {
     LogColumn{"err_pelvis_ori", "deg", "pelvis orientation task error", 5,
               [](R r) { return ctl(r).err_pelvis_ori * kRadToDeg; }},
     LogColumn{"err_chest_ori", "deg", "chest (torso) orientation task error", 5,
-              [](R r) { return ctl(r).err_torso_ori * kRadToDeg; }},
+              [](R r) { return ctl(r).err_chest_ori * kRadToDeg; }},
     LogColumn{"err_head_ori", "deg", "head orientation task error", 5, [](R r) { return ctl(r).err_head_ori * kRadToDeg; }},
     LogColumn{"err_pelvis_z", "m", "pelvis height task error", 6, [](R r) { return ctl(r).err_pelvis_z; }},
     LogColumn{"err_swing_ori", "deg", "swing sole orientation task error (0 in double support)", 5,

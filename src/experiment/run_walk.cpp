@@ -102,7 +102,7 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
     if (r.support != gait::Support::Double) swing.add(c.err_swing_pos), swing_ori.add(c.err_swing_ori * kRadToDeg);
     pelvis_z.add(c.err_pelvis_z);
     pelvis.add(c.err_pelvis_ori * kRadToDeg);
-    chest.add(c.err_torso_ori * kRadToDeg);
+    chest.add(c.err_chest_ori * kRadToDeg);
     head.add(c.err_head_ori * kRadToDeg);
     for (int i = 0; i < nu; ++i) {
       peak[i] = std::max(peak[i], std::abs(c.tau[i]));

@@ -215,7 +215,7 @@ void WholeBodyController::buildTasks(ModeWorkspace& w, const TaskReference& ref)
   // Pelvis, torso and head orientation (3 rows each); desired ω and ω̇ are zero.
   const std::array<int, 3> bodies{ids_.pelvis, ids_.torso, ids_.head};
   const std::array<const Eigen::Matrix3d*, 3> targets{&ref.R_W_pelvis, &ref.R_W_torso, &ref.R_W_head};
-  const std::array<double*, 3> errs{&result_.err_pelvis_ori, &result_.err_torso_ori, &result_.err_head_ori};
+  const std::array<double*, 3> errs{&result_.err_pelvis_ori, &result_.err_chest_ori, &result_.err_head_ori};
   for (int i = 0; i < 3; ++i) {
     robot_.bodyAngularJacobian(bodies[i], w.J.middleRows(r, 3));
     const Eigen::Vector3d e = orientationError(*targets[i], robot_.R_W_body(bodies[i]));

@@ -79,7 +79,7 @@ struct ControlResult {
   double m_z_task = 0.0, m_z_pred = 0.0;
   // Task errors: horizontal COM (m), swing sole position (m), orientations (rad).
   double err_com = 0.0, err_swing_pos = 0.0, err_swing_ori = 0.0;
-  double err_pelvis_ori = 0.0, err_torso_ori = 0.0, err_head_ori = 0.0, err_pelvis_z = 0.0;
+  double err_pelvis_ori = 0.0, err_chest_ori = 0.0, err_head_ori = 0.0, err_pelvis_z = 0.0;
   // Number of joints whose torque was clipped to its limit this tick.
   int saturated = 0;
   // Smallest over largest pivot of Λ*⁻¹'s pivoted Cholesky (LDLT) this tick, dimensionless; 0 if
