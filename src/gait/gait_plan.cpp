@@ -213,12 +213,6 @@ void GaitPlan::sample(double t, GaitSample& out) const noexcept {
 
 double GaitPlan::duration() const noexcept { return duration_; }
 
-Eigen::Vector2d GaitPlan::cartZmp(double t) const noexcept {
-  GaitSample s;
-  comAt(std::clamp(std::isnan(t) ? 0.0 : t, 0.0, duration_), s);
-  return s.p_W_com - (params_.com_height / params_.gravity_mps2) * s.a_W_com;
-}
-
 double GaitPlan::plannedDistance() const noexcept {
   return p_W_support_.back().x() - params_.p_W_com0.x();
 }

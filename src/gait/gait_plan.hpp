@@ -103,9 +103,6 @@ class GaitPlan {
   // Total planned time: stand, all steps, final double support and rest, s.
   double duration() const noexcept;
 
-  // Cart-table ZMP the COM plan realizes at t: p − (z_c/g)·a, W, m.
-  Eigen::Vector2d cartZmp(double t) const noexcept;
-
   // Planned forward travel of the COM from start to rest, m.
   double plannedDistance() const noexcept;
 

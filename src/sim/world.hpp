@@ -70,10 +70,9 @@ class World {
   // `max_drop_m` below `z_ref_pelvis`.
   FallCheck checkFall(double z_ref_pelvis, double max_drop_m = 0.15) const;
 
-  // Site ids of the soles [left, right]; geom ids of the foot boxes; the floor geom.
+  // Site ids of the soles [left, right]; geom ids of the foot boxes.
   const std::array<int, 2>& soleSites() const { return sole_site_; }
   const std::array<int, 2>& footGeoms() const { return foot_geom_; }
-  int floorGeom() const { return floor_geom_; }
 
  private:
   ModelPtr model_;

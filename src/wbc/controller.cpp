@@ -150,12 +150,6 @@ const Eigen::VectorXd& WholeBodyController::taskBiasAcceleration(Support s) cons
 const Eigen::VectorXd& WholeBodyController::taskAccelerationRef(Support s) const {
   return modes_[static_cast<int>(s)]->xdd_ref;
 }
-Eigen::MatrixXd WholeBodyController::taskJacobianStar(Support s) const {
-  const ModeWorkspace& w = *modes_[static_cast<int>(s)];
-  Eigen::MatrixXd JstarT = w.JT.transpose();
-  w.cs.project(JstarT);  // P is symmetric: J*ᵀ = P (J T)ᵀ
-  return JstarT.transpose();
-}
 Eigen::MatrixXd WholeBodyController::taskNullSpaceT(Support s) const {
   // Column by column through the tick's own N*ᵀ application, so tests check what the tick uses.
   ModeWorkspace& w = *modes_[static_cast<int>(s)];

@@ -113,8 +113,6 @@ class WholeBodyController {
 
   // Sets how the stance foot's vertical moment is treated from the next tick on.
   void setFootMomentPolicy(const FootMomentPolicy& policy) { moment_policy_ = policy; }
-  // The current foot-moment policy.
-  const FootMomentPolicy& footMomentPolicy() const { return moment_policy_; }
 
   // One control tick for the robot's current state. Allocation-free.
   const ControlResult& compute(const TaskReference& ref);
@@ -139,9 +137,8 @@ class WholeBodyController {
   const Eigen::MatrixXd& taskJacobian(Support s) const;
   const Eigen::VectorXd& taskBiasAcceleration(Support s) const;
   const Eigen::VectorXd& taskAccelerationRef(Support s) const;
-  // J* (m×k) and N*ᵀ (k×k) of the last tick in mode s, formed on request (the tick applies them
-  // as factors and does not form them). Allocates; for tests and diagnostics.
-  Eigen::MatrixXd taskJacobianStar(Support s) const;
+  // N*ᵀ (k×k) of the last tick in mode s, formed on request (the tick applies it as factors and
+  // does not form it). Allocates; for tests and diagnostics.
   Eigen::MatrixXd taskNullSpaceT(Support s) const;
   // Predicted q̈ (n) for a torque τ (k) in mode s, from the last tick's contact space (eq. 2).
   // Allocation-free when qdd already has size n.
