@@ -4,6 +4,8 @@
 #include "cli/cli_parse.hpp"
 
 #include <gtest/gtest.h>
+
+#include "../support/run_armswing.hpp"
 #include <mujoco/mujoco.h>
 #include <sys/wait.h>
 
@@ -19,21 +21,9 @@ namespace fs = std::filesystem;
 namespace cli = armswing::cli;
 namespace experiment = armswing::experiment;
 
-// Output (stdout + stderr) and exit status of a shell command.
-struct Result {
-  std::string output;
-  int status;
-};
-
-Result run(const std::string& args) {
-  const std::string cmd = std::string(ARMSWING_BINARY) + " " + args + " 2>&1";
-  std::FILE* pipe = ::popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int raw = ::pclose(pipe);
-  return {out, WIFEXITED(raw) ? WEXITSTATUS(raw) : -1};
-}
+// Output (stdout + stderr) and exit status of `armswing <args>`.
+using Result = armswing::test::CommandResult;
+Result run(const std::string& args) { return armswing::test::runArmswing(args); }
 
 fs::path tempOut(const std::string& name) {
   return fs::temp_directory_path() / ("armswing_cli_" + name + "_" + std::to_string(::getpid()));

@@ -2,15 +2,13 @@
 // steady-state measures null with a reason and the time it reached; a plan whose centre of
 // pressure leaves the feet is not walked (exit 1, status "infeasible") unless --force.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/run_armswing.hpp"
 #include "experiment/config.hpp"
 #include "experiment/run_walk.hpp"
 
@@ -31,14 +29,7 @@ nlohmann::json summaryOf(const fs::path& dir) {
 }
 
 // Output (stdout + stderr) and exit status of `armswing <args>`.
-std::pair<std::string, int> armswing(const std::string& args) {
-  std::FILE* pipe = ::popen((std::string(ARMSWING_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int raw = ::pclose(pipe);
-  return {out, WIFEXITED(raw) ? WEXITSTATUS(raw) : -1};
-}
+test::CommandResult armswing(const std::string& args) { return test::runArmswing(args); }
 
 TEST(Outcomes, AFallBeforeTheSteadyStateHasNullMeasuresAndItsTime) {
   const fs::path out = tempOut("ice");
