@@ -52,18 +52,18 @@ ArmSwingAccumulator::ArmSwingAccumulator(int steps, long sample_every)
 }
 
 void ArmSwingAccumulator::add(const TickRecord& r) {
-  const bool single = r.support != gait::Support::Double;
-  const int stance = r.support == gait::Support::Left ? 0 : 1;
+  const int stance = r.contacts.stanceFoot();
+  const bool single = stance >= 0;
 
   // Yaw slip of the stance foot during each single support.
-  if (single && last_support_ != r.support) yaw_start_ = r.yaw_foot[stance];
+  if (single && last_stance_ != stance) yaw_start_ = r.yaw_foot[stance];
   if (single) yaw_now_ = r.yaw_foot[stance];
-  if (last_support_ != gait::Support::Double && last_support_ != r.support) {
+  if (last_stance_ >= 0 && last_stance_ != stance) {
     const double slip = std::abs(wrap(yaw_now_ - yaw_start_)) * kRadToDeg;
     yaw_slip_max_ = std::max(yaw_slip_max_, slip);
     yaw_slip_total_ += slip;
   }
-  last_support_ = r.support;
+  last_stance_ = stance;
   last_time_ = r.time;
   last_step_seen_ = r.step_index;
   if (r.step_index > last_step_) passed_steady_state_ = true;
@@ -130,7 +130,7 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
   }
   m.yaw_slip_max = yaw_slip_max_;
   m.yaw_slip_total = yaw_slip_total_;
-  if (last_support_ != gait::Support::Double) {  // a walk that ended in single support
+  if (last_stance_ >= 0) {  // a walk that ended in single support
     const double slip = std::abs(wrap(yaw_now_ - yaw_start_)) * kRadToDeg;
     m.yaw_slip_max = std::max(m.yaw_slip_max, slip);
     m.yaw_slip_total += slip;

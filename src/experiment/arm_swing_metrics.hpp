@@ -62,9 +62,10 @@ class ArmSwingAccumulator {
   int last_step_seen_ = 0;
   double mz_sum2_ = 0.0, mz_peak_ = 0.0, mz_pred_sum2_ = 0.0;
   long mz_count_ = 0;
-  // Single-support bookkeeping for yaw slip: the support of the previous tick and the stance
-  // foot's yaw at the start of the current single support (rad).
-  gait::Support last_support_ = gait::Support::Double;
+  // Single-support bookkeeping for yaw slip: the stance foot of the previous tick (0 left,
+  // 1 right; −1 double support) and the stance foot's yaw at the start of the current single
+  // support (rad).
+  int last_stance_ = -1;
   double yaw_start_ = 0.0, yaw_slip_max_ = 0.0, yaw_slip_total_ = 0.0, yaw_now_ = 0.0;
 };
 

@@ -11,15 +11,18 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 // The contact schedule's name.
 const char* supportName(const TickRecord& r) {
-  switch (r.support) {
-    case gait::Support::Left: return "left";
-    case gait::Support::Right: return "right";
+  switch (r.contacts.stanceFoot()) {
+    case 0: return "left";
+    case 1: return "right";
     default: return "double";
   }
 }
 
 // The controller's result of a tick.
 const wbc::ControlResult& ctl(const TickRecord& r) { return *r.control; }
+
+// Error of a paper task (m or rad; 0 while inactive).
+double taskError(const TickRecord& r, PaperTask task) { return r.control->task_error[task]; }
 
 using R = const TickRecord&;
 
@@ -72,17 +75,17 @@ const std::array kColumns = {
     LogColumn{"cop_l_y", "m", "left foot's centre of pressure, W y", 5, [](R r) { return r.wrench_meas[0].p_W_cop.y(); }},
     LogColumn{"cop_r_x", "m", "right foot's centre of pressure, W x", 5, [](R r) { return r.wrench_meas[1].p_W_cop.x(); }},
     LogColumn{"cop_r_y", "m", "right foot's centre of pressure, W y", 5, [](R r) { return r.wrench_meas[1].p_W_cop.y(); }},
-    LogColumn{"err_com", "m", "horizontal COM task error |x_d − x|", 6, [](R r) { return ctl(r).err_com; }},
+    LogColumn{"err_com", "m", "horizontal COM task error |x_d − x|", 6, [](R r) { return taskError(r, kTaskCom); }},
     LogColumn{"err_swing_foot", "m", "swing sole position task error (0 in double support)", 6,
-              [](R r) { return ctl(r).err_swing_pos; }},
+              [](R r) { return taskError(r, kTaskSwingPosL) + taskError(r, kTaskSwingPosR); }},
     LogColumn{"err_pelvis_ori", "deg", "pelvis orientation task error", 5,
-              [](R r) { return ctl(r).err_pelvis_ori * kRadToDeg; }},
+              [](R r) { return taskError(r, kTaskPelvisOri) * kRadToDeg; }},
     LogColumn{"err_chest_ori", "deg", "chest (torso) orientation task error", 5,
-              [](R r) { return ctl(r).err_chest_ori * kRadToDeg; }},
-    LogColumn{"err_head_ori", "deg", "head orientation task error", 5, [](R r) { return ctl(r).err_head_ori * kRadToDeg; }},
-    LogColumn{"err_pelvis_z", "m", "pelvis height task error", 6, [](R r) { return ctl(r).err_pelvis_z; }},
+              [](R r) { return taskError(r, kTaskChestOri) * kRadToDeg; }},
+    LogColumn{"err_head_ori", "deg", "head orientation task error", 5, [](R r) { return taskError(r, kTaskHeadOri) * kRadToDeg; }},
+    LogColumn{"err_pelvis_z", "m", "pelvis height task error", 6, [](R r) { return taskError(r, kTaskPelvisZ); }},
     LogColumn{"err_swing_ori", "deg", "swing sole orientation task error (0 in double support)", 5,
-              [](R r) { return ctl(r).err_swing_ori * kRadToDeg; }},
+              [](R r) { return (taskError(r, kTaskSwingOriL) + taskError(r, kTaskSwingOriR)) * kRadToDeg; }},
     LogColumn{"saturated", "–", "joints whose torque was clipped to its motor limit", 0,
               [](R r) { return double(ctl(r).saturated); }},
     LogColumn{"joint_limits", "–", "joints pressed against a range limit (forces the controller does not model)", 0,

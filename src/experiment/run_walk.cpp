@@ -98,12 +98,17 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
     if (st == SessionStatus::Failed) break;
     const TickRecord& r = session.record();
     const wbc::ControlResult& c = *r.control;
-    com.add(c.err_com);
-    if (r.support != gait::Support::Double) swing.add(c.err_swing_pos), swing_ori.add(c.err_swing_ori * kRadToDeg);
-    pelvis_z.add(c.err_pelvis_z);
-    pelvis.add(c.err_pelvis_ori * kRadToDeg);
-    chest.add(c.err_chest_ori * kRadToDeg);
-    head.add(c.err_head_ori * kRadToDeg);
+    const Eigen::VectorXd& e = c.task_error;
+    com.add(e[kTaskCom]);
+    const int stance = r.contacts.stanceFoot();
+    if (stance >= 0) {
+      swing.add(e[stance == 0 ? kTaskSwingPosR : kTaskSwingPosL]);
+      swing_ori.add(e[stance == 0 ? kTaskSwingOriR : kTaskSwingOriL] * kRadToDeg);
+    }
+    pelvis_z.add(e[kTaskPelvisZ]);
+    pelvis.add(e[kTaskPelvisOri] * kRadToDeg);
+    chest.add(e[kTaskChestOri] * kRadToDeg);
+    head.add(e[kTaskHeadOri] * kRadToDeg);
     for (int i = 0; i < nu; ++i) {
       peak[i] = std::max(peak[i], std::abs(c.tau[i]));
       if (c.in_range_margin[i]) ++margin_ticks[i];

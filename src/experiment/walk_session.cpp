@@ -12,15 +12,6 @@ namespace armswing::experiment {
 
 namespace {
 
-// gait/ and wbc/ each name the contact schedule; they agree by value.
-wbc::Support toWbc(gait::Support s) {
-  switch (s) {
-    case gait::Support::Left: return wbc::Support::Left;
-    case gait::Support::Right: return wbc::Support::Right;
-    default: return wbc::Support::Double;
-  }
-}
-
 // qpos address of a named joint; throws if the model lacks it.
 int jointQposAddress(const mjModel* m, const char* name) {
   const int id = mj_name2id(m, mjOBJ_JOINT, name);
@@ -149,10 +140,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
     f_W_push_ = config.perturb.force * unit;
   }
 
-  wbc::FrameIds ids{{soles[0], soles[1]},
-                    mj_name2id(m, mjOBJ_BODY, names::kPelvis),
-                    mj_name2id(m, mjOBJ_BODY, names::kTorso),
-                    mj_name2id(m, mjOBJ_BODY, names::kHead)};
+  frames_ = walkFrames(m);
   Eigen::VectorXd q_nominal(m->nu), torque_limit(m->nu), range_margin(m->nu);
   for (int i = 0; i < m->nu; ++i) {
     q_nominal[i] = d->qpos[robot::kBaseQposDim + i];
@@ -163,13 +151,15 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   }
   const wbc::Gains gains{config.control.task_kp, config.control.task_kd, config.control.posture_kp,
                          config.control.posture_kd};
-  controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, ids, q_nominal, torque_limit, range_margin, gains);
+  controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, paperTasks(frames_), allContactSets(frames_),
+                                                           frames_.sole_site, q_nominal, torque_limit, range_margin,
+                                                           gains);
+  ref_ = controller_->makeReference();
   // Orientation targets: the upright starting orientation.
-  ref_.R_W_pelvis = robot_->R_W_body(ids.pelvis);
-  ref_.R_W_torso = robot_->R_W_body(ids.torso);
-  ref_.R_W_head = robot_->R_W_body(ids.head);
-  ref_.z_W_pelvis = robot_->p_W_body(ids.pelvis).z();
-  ref_.R_W_swing = Eigen::Matrix3d::Identity();
+  holds_.R_W_pelvis = robot_->R_W_body(frames_.pelvis);
+  holds_.R_W_torso = robot_->R_W_body(frames_.torso);
+  holds_.R_W_head = robot_->R_W_body(frames_.head);
+  holds_.z_W_pelvis = robot_->p_W_body(frames_.pelvis).z();
 
   // Multibody ZMP correction: dry-run the controller on its own model, and move the planned
   // cart-table ZMP by the CoP error it predicts, until the whole-body CoP follows ZMP_ref. Every
@@ -208,21 +198,7 @@ WalkSession::~WalkSession() = default;
 
 void WalkSession::fillReference(double t) {
   plan_->sample(t, sample_);
-  ref_.support = toWbc(sample_.support);
-  ref_.p_W_com = sample_.p_W_com;
-  ref_.v_W_com = sample_.v_W_com;
-  ref_.a_W_com = sample_.a_W_com;
-  ref_.p_W_swing = sample_.p_W_swing;
-  ref_.v_W_swing = sample_.v_W_swing;
-  ref_.a_W_swing = sample_.a_W_swing;
-  {
-    // Load share in double support: where the reference ZMP lies between the soles. It blends
-    // from the old stance foot to the new one, so the foot about to lift carries nothing at the
-    // end of double support and the one just landed carries nothing at its start.
-    const Eigen::Vector2d pL = sample_.p_W_soleL.head<2>(), pR = sample_.p_W_soleR.head<2>();
-    const Eigen::Vector2d LR = pL - pR;
-    ref_.load_share_left = std::clamp((sample_.p_W_zmp - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
-  }
+  fillPaperTargets(sample_, holds_, frames_, ref_);
 }
 
 std::vector<Eigen::Vector2d> WalkSession::dryRun(const mjtNum* qpos0, PlanCheck& check) {
@@ -254,9 +230,7 @@ std::vector<Eigen::Vector2d> WalkSession::dryRun(const mjtNum* qpos0, PlanCheck&
         const Eigen::Vector3d fi = res.wrench_pred[foot].head<3>();
         f += fi;
         mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
-        const bool on_ground = sample_.support == gait::Support::Double ||
-                               (foot == 0) == (sample_.support == gait::Support::Left);
-        if (!on_ground) continue;
+        if (sample_.contacts.foot[foot] == gait::FootPhase::None) continue;
         const std::vector<Eigen::Vector2d> c = gait::soleCorners(
             p.head<2>(), robot_->R_W_site(site).col(0).head<2>(), human_.foot_length_m, human_.foot_width_m);
         corners.insert(corners.end(), c.begin(), c.end());
@@ -270,11 +244,11 @@ std::vector<Eigen::Vector2d> WalkSession::dryRun(const mjtNum* qpos0, PlanCheck&
       if (outside > check.cop_outside_max_m) {
         check.cop_outside_max_m = outside;
         check.t_outside_max = t;
-        check.support_at_max = sample_.support;
+        check.contacts_at_max = sample_.contacts;
         check.step_at_max = sample_.step_index;
       }
     }
-    controller_->predictAcceleration(ref_.support, res.tau, qdd);
+    controller_->predictAcceleration(ref_.contacts, res.tau, qdd);
     for (int j = 0; j < m->nv; ++j) v[j] += dt * qdd[j];
     mj_integratePos(m, q.data(), v.data(), dt);
   }
@@ -299,7 +273,7 @@ std::string WalkSession::planInfeasibility() const {
                 "(step %d; the dry run of the plan, ideal contacts); allowed: %.3f m. Choose shorter steps or a longer "
                 "half period, or pass --force to walk it anyway",
                 what, c.cop_outside_max_m,
-                c.support_at_max == gait::Support::Double ? "two soles' support polygon" : "stance sole",
+                c.contacts_at_max.bothFeet() ? "two soles' support polygon" : "stance sole",
                 c.t_outside_max, c.step_at_max, kPlanCopTolerance);
   return msg;
 }
@@ -328,7 +302,7 @@ SessionStatus WalkSession::tick() {
   // Record the pre-step state.
   TickRecord& r = record_;
   r.time = t;
-  r.support = sample_.support;
+  r.contacts = sample_.contacts;
   r.step_index = sample_.step_index;
   r.p_W_com = robot_->p_W_com();
   r.p_W_com_ref = sample_.p_W_com;

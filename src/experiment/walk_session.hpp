@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "experiment/config.hpp"
+#include "experiment/walk_tasks.hpp"
 #include "gait/gait_plan.hpp"
 #include "model/human_model.hpp"
 #include "robot/robot_view.hpp"
@@ -27,7 +28,7 @@ struct TickRecord {
   // Simulation time, s.
   double time = 0.0;
   // Contact schedule and step index (gait/ semantics).
-  gait::Support support = gait::Support::Double;
+  gait::ContactSchedule contacts;
   int step_index = 0;
   // Whole-body COM (m) and its horizontal reference (m).
   Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();
@@ -63,7 +64,7 @@ struct PlanCheck {
   double cop_outside_max_m = 0.0;
   // Where that largest distance is: time (s), contact schedule and step index.
   double t_outside_max = 0.0;
-  gait::Support support_at_max = gait::Support::Double;
+  gait::ContactSchedule contacts_at_max;
   int step_at_max = 0;
   // Empty when the dry run reached the plan's end; else why the controller stopped there.
   std::string failure;
@@ -127,6 +128,9 @@ class WalkSession {
 
   Config config_;
   model::HumanModel human_;
+  // Model frames of the tasks and contacts, and what the paper's tasks hold still.
+  WalkFrames frames_;
+  PaperHolds holds_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<robot::RobotView> robot_;
   std::unique_ptr<gait::GaitPlan> plan_;

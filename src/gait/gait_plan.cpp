@@ -61,6 +61,16 @@ void validate(const GaitParams& p) {
 
 }  // namespace
 
+const char* toString(FootPhase phase) noexcept {
+  switch (phase) {
+    case FootPhase::None: return "none";
+    case FootPhase::Heel: return "heel";
+    case FootPhase::Flat: return "flat";
+    case FootPhase::Toe: return "toe";
+  }
+  return "unknown";
+}
+
 GaitPlan::GaitPlan(const GaitParams& params) : params_(params) {
   validate(params_);
   const GaitParams& p = params_;
@@ -164,7 +174,7 @@ void GaitPlan::comAt(double t, GaitSample& out) const noexcept {
 void GaitPlan::feetAt(const Phase& phase, GaitSample& out) const noexcept {
   const int steps = params_.steps;
   out.step_index = phase.index;
-  out.support = Support::Double;
+  out.contacts.foot = {FootPhase::Flat, FootPhase::Flat};
   out.v_W_swing.setZero();
   out.a_W_swing.setZero();
 
@@ -181,7 +191,7 @@ void GaitPlan::feetAt(const Phase& phase, GaitSample& out) const noexcept {
   const Eigen::Vector3d& p_W_stance = p_W_stance_[i];
   out.p_W_swing = resting ? step.p_W_sole : p_W_liftoff_[i];
   if (phase.single) {
-    out.support = step.left ? Support::Right : Support::Left;
+    out.contacts.foot[step.left ? 0 : 1] = FootPhase::None;
     const Eigen::Vector3d delta_W = step.p_W_sole - p_W_liftoff_[i];
     const Profile s = swingAdvance(phase.tau);
     const Profile b = swingBump(phase.tau);

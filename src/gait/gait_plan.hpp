@@ -3,12 +3,33 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 namespace armswing::gait {
 
-// Which feet are on the ground: both, or only the named stance foot.
-enum class Support { Double, Left, Right };
+// What one foot does at an instant: in the air, on its heel edge, flat on its sole, or on its toe
+// edge.
+enum class FootPhase { None, Heel, Flat, Toe };
+
+// The contact schedule at one instant: each foot's phase, [left, right].
+struct ContactSchedule {
+  std::array<FootPhase, 2> foot{FootPhase::Flat, FootPhase::Flat};
+  // The one foot on the ground (0 left, 1 right), or −1 when both or neither are.
+  int stanceFoot() const noexcept {
+    const bool l = foot[0] != FootPhase::None, r = foot[1] != FootPhase::None;
+    return l == r ? -1 : (l ? 0 : 1);
+  }
+  // True when both feet are on the ground.
+  bool bothFeet() const noexcept { return foot[0] != FootPhase::None && foot[1] != FootPhase::None; }
+};
+
+// Same phases for both feet.
+inline bool operator==(const ContactSchedule& a, const ContactSchedule& b) { return a.foot == b.foot; }
+inline bool operator!=(const ContactSchedule& a, const ContactSchedule& b) { return !(a == b); }
+
+// "none" | "heel" | "flat" | "toe".
+const char* toString(FootPhase phase) noexcept;
 
 // Static: COM moves foot to foot in double support. Dynamic: ZMP preview-control COM.
 enum class GaitType { Static, Dynamic };
@@ -72,8 +93,8 @@ struct Footstep {
 
 // The plan evaluated at one instant. Plain data; filling it does not allocate.
 struct GaitSample {
-  // Contact schedule at t.
-  Support support = Support::Double;
+  // Contact schedule at t (the paper's walks: flat soles, the swing foot in the air).
+  ContactSchedule contacts;
   // 0 before the first step, k during step k (its double and single support), steps+1 at rest.
   int step_index = 0;
   // Horizontal COM reference: position (m), velocity (m/s), acceleration (m/s^2), W.

@@ -308,6 +308,10 @@ HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv
       << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle / 2) << "\" rgba=\"0.3 0.3 0.35 1\"/>\n"
       << ind << "      <site name=\"sole" << sd << "\" pos=\"" << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle)
       << "\" size=\"0.01\"/>\n"
+      << ind << "      <site name=\"heel" << sd << "\" pos=\"" << v3(-kAnkleFromHeel * L_foot, 0, -h_ankle)
+      << "\" size=\"0.008\"/>\n"
+      << ind << "      <site name=\"toe" << sd << "\" pos=\"" << v3((1.0 - kAnkleFromHeel) * L_foot, 0, -h_ankle)
+      << "\" size=\"0.008\"/>\n"
       << ind << "    </body>\n"
       << ind << "  </body>\n"
       << ind << "</body>\n";

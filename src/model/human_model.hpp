@@ -51,6 +51,11 @@ inline constexpr const char* kFootR = "foot_r";
 // Sites at the centre of each sole (bottom face of the foot box), x forward, z up in the foot frame.
 inline constexpr const char* kSoleSiteL = "sole_l";
 inline constexpr const char* kSoleSiteR = "sole_r";
+// Sites at the middle of each sole's heel and toe edges, axes as the sole's (the edge along y).
+inline constexpr const char* kHeelSiteL = "heel_l";
+inline constexpr const char* kHeelSiteR = "heel_r";
+inline constexpr const char* kToeSiteL = "toe_l";
+inline constexpr const char* kToeSiteR = "toe_r";
 // Foot collision boxes.
 inline constexpr const char* kFootGeomL = "foot_l_geom";
 inline constexpr const char* kFootGeomR = "foot_r_geom";

@@ -358,9 +358,8 @@ void Viewer::advance(double wall_dt_s) {
     ++ran;
     const experiment::TickRecord& r = session_->record();
     // Single support: the stance foot; double support: the foot carrying more weight.
-    const int stance = r.support == gait::Support::Left    ? 0
-                       : r.support == gait::Support::Right ? 1
-                       : (r.wrench_meas[0].f_W.z() >= r.wrench_meas[1].f_W.z() ? 0 : 1);
+    const int single = r.contacts.stanceFoot();
+    const int stance = single >= 0 ? single : (r.wrench_meas[0].f_W.z() >= r.wrench_meas[1].f_W.z() ? 0 : 1);
     const double moment[2] = {r.wrench_meas[stance].m_W_sole.z(), r.wrench_pred[stance][5]};
     const double shoulder[2] = {kRadToDeg * r.shoulder_flex[0], kRadToDeg * r.shoulder_flex[1]};
     moment_plot_.push(r.time, moment);

@@ -4,16 +4,29 @@
 
 namespace armswing::wbc {
 
-ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> contact_sites)
+namespace {
+
+// Rows of contacts, and the first row of each.
+int totalRows(const std::vector<Contact>& contacts) {
+  int c = 0;
+  for (const Contact& ct : contacts) c += contactRows(ct.type);
+  return c;
+}
+
+}  // namespace
+
+ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> contacts)
     : robot_(robot),
-      sites_(std::move(contact_sites)),
+      contacts_(std::move(contacts)),
       n_(robot.nv()),
       k_(robot.nu()),
-      c_(6 * static_cast<int>(sites_.size())),
+      c_(totalRows(contacts_)),
+      fast_(!contacts_.empty() && contacts_[0].type == ContactType::Sole6),
       Jc_(c_, n_),
       JcT_(n_, c_),
       X_(n_, c_),
       LcInv_(c_, c_),
+      J6_(6, n_),
       JcDotQdot_(c_),
       qddDrift_(n_),
       lambdaDrift_(c_),
@@ -23,19 +36,29 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> conta
       tmp_n2_(n_),
       tmp_c_(c_),
       H_(k_, k_),
-      Cn_(6, k_),
-      Wn_(k_, 6),
       llt_H_(k_),
       tmp_k_(k_) {
-  if (sites_.empty() || sites_.size() > 2) throw std::logic_error("ContactSpace: 1 or 2 feet");
+  if (contacts_.empty() || contacts_.size() > 2) throw std::logic_error("ContactSpace: 1 or 2 contacts");
+  for (const Contact& ct : contacts_) {
+    if (ct.type == ContactType::None) throw std::logic_error("ContactSpace: a contact of type None");
+  }
   if (n_ != k_ + 6) throw std::logic_error("ContactSpace: expects a free-floating base (nv = nu + 6)");
-  // The first foot's leg: the dofs of the bodies from its site up to the base (mj_jac leaves every
-  // other column of its Jacobian exactly zero).
-  const mjModel* m = robot.model();
-  for (int b = m->site_bodyid[sites_[0]]; b > 0; b = m->body_parentid[b]) {
-    for (int j = 0; j < m->body_dofnum[b]; ++j) {
-      if (m->body_dofadr[b] + j >= 6) leg_.push_back(m->body_dofadr[b] + j - 6);
+  int row = 0;
+  for (const Contact& ct : contacts_) offset_.push_back(row), row += contactRows(ct.type);
+  if (fast_) {
+    // The first foot's leg: the dofs of the bodies from its site up to the base (mj_jac leaves
+    // every other column of its Jacobian exactly zero).
+    const mjModel* m = robot.model();
+    for (int b = m->site_bodyid[contacts_[0].site]; b > 0; b = m->body_parentid[b]) {
+      for (int j = 0; j < m->body_dofnum[b]; ++j) {
+        if (m->body_dofadr[b] + j >= 6) leg_.push_back(m->body_dofadr[b] + j - 6);
+      }
     }
+    d_ = c_ - 6;
+  } else {
+    for (int a = 0; a < k_; ++a) leg_.push_back(a);
+    AabN_.resize(k_, 6);
+    E_.resize(k_, 6);
   }
   const int s = static_cast<int>(leg_.size());
   B_.resize(6, s);
@@ -43,13 +66,19 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<int> conta
   AbbB_.resize(6, s);
   AabB_.resize(k_, s);
   BtAbbB_.resize(s, s);
+  // C and W have at most c rows / columns (fast path: exactly d = c − 6).
+  const int d_max = fast_ ? d_ : c_;
+  Cn_.resize(d_max, k_);
+  Wn_.resize(k_, d_max);
+  Zint_.resize(c_, d_max);
+  Zint_.setZero();
 }
 
 bool ContactSpace::compute() {
   const double tol = conditionTolerance();
-  for (size_t i = 0; i < sites_.size(); ++i) {
-    robot_.siteJacobian(sites_[i], Jc_.middleRows(6 * i, 6));
-    JcDotQdot_.segment<6>(6 * i) = robot_.siteBiasAcceleration(sites_[i]);
+  for (size_t i = 0; i < contacts_.size(); ++i) {
+    const int rows = contactRows(contacts_[i].type);
+    contactJacobian(robot_, contacts_[i], J6_, Jc_.middleRows(offset_[i], rows), JcDotQdot_.segment(offset_[i], rows));
   }
   JcT_ = Jc_.transpose();
   robot_.solveAHalf(X_, JcT_);
@@ -67,15 +96,86 @@ bool ContactSpace::compute() {
   tmp_n_.noalias() += JcT_ * lambdaDrift_;
   robot_.solveA(qddDrift_, tmp_n_);
 
+  if (!(fast_ ? computeFastBase() : computeGeneralBase())) return false;
+  if (!computeH()) return false;
+  phi_rank_ = k_ - d_;
+  return d_ == 0 || orthonormalizeConstraints();
+}
+
+bool ContactSpace::computeFastBase() {
   // T = [B; I] with B = −J_c1,base⁻¹ J_c1,act, on the leg columns.
   const int s = static_cast<int>(leg_.size());
   lu_base_.compute(Jc_.topLeftCorner<6, 6>());
-  if (!(lu_base_.rcond() >= tol)) return false;
+  if (!(lu_base_.rcond() >= conditionTolerance())) return false;
   for (int a = 0; a < s; ++a) Jleg_.col(a) = Jc_.col(6 + leg_[a]).head<6>();
   B_ = lu_base_.solve(Jleg_);
   B_ *= -1.0;
+  if (d_ == 0) return true;
+  // Internal wrenches: the second contact's rows y are free; the first contact carries the
+  // opposite of their wrench, moved rigidly to its site: [−f; −m − (p2 − p1) × f].
+  const Contact& second = contacts_[1];
+  const Eigen::Vector3d d21 = robot_.p_W_site(second.site) - robot_.p_W_site(contacts_[0].site);
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> expand = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>::Zero(6, d_);
+  expand.topLeftCorner<3, 3>().setIdentity();
+  if (second.type == ContactType::Sole6) {
+    expand.bottomRightCorner<3, 3>().setIdentity();
+  } else if (second.type == ContactType::Line5) {
+    const Eigen::Matrix3d R = robot_.R_W_site(second.site);
+    expand.block<3, 1>(3, 3) = R.col(0);
+    expand.block<3, 1>(3, 4) = R.col(2);
+  }
+  for (int j = 0; j < d_; ++j) {
+    const Eigen::Vector3d f = expand.block<3, 1>(0, j), m = expand.block<3, 1>(3, j);
+    Zint_.block<3, 1>(0, j) = -f;
+    Zint_.block<3, 1>(3, j) = -m - d21.cross(f);
+  }
+  Zint_.block(6, 0, d_, d_).setIdentity();
+  // C = J_c2 T.
+  reduce(Jc_.bottomRows(d_), Cn_);
+  return true;
+}
 
+bool ContactSpace::computeGeneralBase() {
+  // SVD of J_b = J_c,base (c×6): rank r, J_b⁺ = V_r Σ_r⁻¹ U_rᵀ, N_b = V_{r..5}, U⊥ = U_{r..c−1}.
+  svd_base_.compute(Jc_.leftCols<6>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const auto& sigma = svd_base_.singularValues();
+  int r = 0;
+  while (r < sigma.size() && sigma[r] > conditionTolerance() * sigma[0]) ++r;
+  d_ = c_ - r;
+  const auto V = svd_base_.matrixV();
+  const auto U = svd_base_.matrixU();
+  // B₀ = −J_b⁺ J_c,act = −V_r Σ_r⁻¹ U_rᵀ J_c,act.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxContactRows> pinvT(6, c_);
+  pinvT.noalias() = V.leftCols(r) * sigma.head(r).cwiseInverse().asDiagonal() * U.leftCols(r).transpose();
+  B_.noalias() = -pinvT * Jc_.rightCols(k_);
+  const int f = 6 - r;
+  if (f > 0) {
+    // Move the free base directions N_b A-orthogonally out of T: B = B₀ − N_b F⁻¹ Eᵀ.
+    const Eigen::MatrixXd& A = robot_.A();
+    const auto Nb = V.rightCols(f);
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> AbbN(6, f);
+    AbbN.noalias() = A.topLeftCorner<6, 6>() * Nb;
+    AabN_.leftCols(f).noalias() = A.bottomLeftCorner(k_, 6) * Nb;
+    E_.leftCols(f) = AabN_.leftCols(f);
+    E_.leftCols(f).noalias() += B_.transpose() * AbbN;
+    Matrix66 F(f, f);
+    F.noalias() = Nb.transpose() * AbbN;
+    const Eigen::LLT<Matrix66> llt_F(F);
+    if (!wellConditioned(llt_F, conditionTolerance())) return false;
+    Matrix66 FinvNbT = Nb.transpose();
+    llt_F.solveInPlace(FinvNbT);
+    B_.noalias() -= FinvNbT.transpose() * E_.leftCols(f).transpose();
+  }
+  if (d_ == 0) return true;
+  // C = U⊥ᵀ J_c,act; Z = U⊥.
+  Cn_.topRows(d_).noalias() = U.rightCols(d_).transpose() * Jc_.rightCols(k_);
+  Zint_.leftCols(d_) = U.rightCols(d_);
+  return true;
+}
+
+bool ContactSpace::computeH() {
   // H = TᵀAT = A_aa + A_ab B + Bᵀ A_ba + Bᵀ A_bb B: A_aa changed on the leg rows and columns only.
+  const int s = static_cast<int>(leg_.size());
   const Eigen::MatrixXd& A = robot_.A();
   H_ = A.bottomRightCorner(k_, k_);
   AabB_.noalias() = A.bottomLeftCorner(k_, 6) * B_;
@@ -87,26 +187,26 @@ bool ContactSpace::compute() {
     for (int b = 0; b < s; ++b) H_(leg_[a], leg_[b]) += BtAbbB_(a, b);
   }
   llt_H_.compute(H_);
-  if (!wellConditioned(llt_H_, tol)) return false;
-  phi_rank_ = k_;
+  return wellConditioned(llt_H_, conditionTolerance());
+}
 
-  if (c_ == 12) {
-    // Second foot: C = J_c2 T and W = L⁻¹Cᵀ, orthonormalized by their 6×6 Gram factors:
-    // Cn = L_C⁻¹ C with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ.
-    reduce(Jc_.bottomRows<6>(), Cn_);
-    Wn_ = Cn_.transpose();
-    llt_H_.matrixL().solveInPlace(Wn_);
-    Matrix6d M;
-    M.noalias() = Cn_ * Cn_.transpose();
-    const Eigen::LLT<Matrix6d> llt_C(M);
-    if (!wellConditioned(llt_C, tol)) return false;
-    llt_C.matrixL().solveInPlace(Cn_);
-    M.noalias() = Wn_.transpose() * Wn_;
-    const Eigen::LLT<Matrix6d> llt_W(M);
-    if (!wellConditioned(llt_W, tol)) return false;
-    llt_W.matrixU().solveInPlace<Eigen::OnTheRight>(Wn_);
-    phi_rank_ = k_ - 6;
-  }
+bool ContactSpace::orthonormalizeConstraints() {
+  // C and W = L⁻¹Cᵀ, orthonormalized by their d×d Gram factors:
+  // Cn = L_C⁻¹ C with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ.
+  const double tol = conditionTolerance();
+  auto Cn = Cn_.topRows(d_);
+  auto Wn = Wn_.leftCols(d_);
+  Wn = Cn.transpose();
+  llt_H_.matrixL().solveInPlace(Wn);
+  MatrixCC M(d_, d_);
+  M.noalias() = Cn * Cn.transpose();
+  const Eigen::LLT<MatrixCC> llt_C(M);
+  if (!wellConditioned(llt_C, tol)) return false;
+  llt_C.matrixL().solveInPlace(Cn);
+  M.noalias() = Wn.transpose() * Wn;
+  const Eigen::LLT<MatrixCC> llt_W(M);
+  if (!wellConditioned(llt_W, tol)) return false;
+  llt_W.matrixU().solveInPlace<Eigen::OnTheRight>(Wn);
   return true;
 }
 
@@ -127,10 +227,9 @@ void ContactSpace::wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::R
   lambda = lambdaDrift_ - tmp_c_;
 }
 
-void ContactSpace::wrenchRow(int row, Eigen::Ref<Eigen::VectorXd> g) const {
-  // Row `row` of Λ_c J_c A⁻¹ Sᵀ = (A⁻¹ J_cᵀ Λ_c e_row)ᵀ on the actuated coordinates.
-  tmp_c_.setZero();
-  tmp_c_[row] = 1.0;
+void ContactSpace::wrenchFunctional(const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::VectorXd> g) const {
+  // wᵀ Λ_c J_c A⁻¹ Sᵀ = (A⁻¹ J_cᵀ Λ_c w)ᵀ on the actuated coordinates.
+  tmp_c_ = w;
   llt_c_.solveInPlace(tmp_c_);
   tmp_n_.noalias() = JcT_ * tmp_c_;
   robot_.solveA(tmp_n2_, tmp_n_);
@@ -149,18 +248,20 @@ void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<
 }
 
 void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {
-  if (c_ == 6) return;
+  if (d_ == 0) return;
+  const auto Cn = Cn_.topRows(d_);
   for (Eigen::Index j = 0; j < x.cols(); ++j) {
-    const Eigen::Matrix<double, 6, 1> t = Cn_ * x.col(j);
-    x.col(j).noalias() -= Cn_.transpose() * t;
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = Cn * x.col(j);
+    x.col(j).noalias() -= Cn.transpose() * t;
   }
 }
 
 void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
-  if (c_ == 6) return;
+  if (d_ == 0) return;
+  const auto Wn = Wn_.leftCols(d_);
   for (Eigen::Index j = 0; j < X.cols(); ++j) {
-    const Eigen::Matrix<double, 6, 1> t = Wn_.transpose() * X.col(j);
-    X.col(j).noalias() -= Wn_ * t;
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = Wn.transpose() * X.col(j);
+    X.col(j).noalias() -= Wn * t;
   }
 }
 

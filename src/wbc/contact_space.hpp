@@ -1,17 +1,19 @@
-// The contact space of paper §3.1 / controller-math.md §1 for one fixed set of feet in contact:
+// The contact space of paper §3.1 / controller-math.md §1 for one fixed set of contacts:
 // J_c, Λ_c, J̄_c, the constrained drift, and Φ = S A⁻¹ N_cᵀ Sᵀ with its (pseudo-)inverse, kept
 // as factored operators in reduced coordinates (below) instead of dense matrices.
-// Sized once for its contact count; compute() and the operators do not allocate. n = nv, k = nu.
+// Sized once for its contact set; compute() and the operators do not allocate. n = nv, k = nu.
 #pragma once
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "robot/robot_view.hpp"
+#include "wbc/contact.hpp"
 
 namespace armswing::wbc {
 
@@ -47,42 +49,49 @@ bool wellConditioned(const Decomposition& dec, double tol) {
   return choleskyPivotRatio(dec) >= tol;
 }
 
-// Rows of a foot's 6-D contact wrench [f; m] (W, at its sole centre): the vertical force f_z and
-// the vertical moment m_z.
-inline constexpr int kWrenchRowForceZ = 2, kWrenchRowMomentZ = 5;
-
-// Contact-space quantities for one contact set (one or two feet, 6 rows each).
+// Contact-space quantities for one contact set (one or two contacts of any type, c rows).
 //
-// Reduced coordinates: the first foot's 6 constraints fix the floating base given the actuated
-// velocities, q̇ = T q̇_a with T = [B; I] (n×k), B = −J_c1,base⁻¹ J_c1,act (6×k). B is zero
-// outside the s columns of the first foot's leg (the joints between it and the base; s = 6 here),
-// and is stored and applied as those columns only. Then
-//   H = Tᵀ A T (k×k, SPD, = L Lᵀ)            actuated inertia with the first foot fixed,
-//   C = J_c2 T (6×k, double support only)    the second foot's constraint on q̈_a,
-//   P = I − C⁺C (k×k)                        projector onto the q̇_a that keep both feet fixed,
-//   Φ = L⁻ᵀ Π L⁻¹, Π = I − W (WᵀW)⁻¹ Wᵀ, W = L⁻¹Cᵀ   (single support: Π = I, Φ = H⁻¹),
+// Reduced coordinates: q̇ = T q̇_a with T = [B; I] (n×k) spans the velocities that keep the
+// first contact's constraints or, when it leaves base directions free, completes them
+// A-orthogonally. Then
+//   H = Tᵀ A T (k×k, SPD, = L Lᵀ)            actuated inertia through T,
+//   C (d×k)                                  the constraints left on q̈_a (d ≥ 0 rows),
+//   P = I − C⁺C (k×k)                        projector onto the q̇_a that keep every contact,
+//   Φ = L⁻ᵀ Π L⁻¹, Π = I − W (WᵀW)⁻¹ Wᵀ, W = L⁻¹Cᵀ   (d = 0: Π = I, Φ = H⁻¹),
 //   Φ⁺ = P H P,  Ū = A⁻¹N_cᵀSᵀΦ⁺ = T P,  A⁻¹N_cᵀSᵀ = T Φ.
-// Why: with Z = T Q, Q (k×(k−6)) an orthonormal basis of null C (Q = I in single support), Z spans
-// null J_c, so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ and, as S Z = Q, Φ = Q (QᵀHQ)⁻¹ Qᵀ, the H-constrained
-// inverse of H on null C (= L⁻ᵀΠL⁻¹), whose pseudo-inverse is Q QᵀHQ Qᵀ = P H P. The dense
+// Fast path (first contact Sole6): B = −J_c1,base⁻¹ J_c1,act (6×k) is zero outside the s columns
+// of the first foot's leg and is stored and applied as those columns only; C = J_c2 T.
+// General path (first contact Line5 or Point3): with the SVD of the stacked base block
+// J_b = J_c,base (c×6, rank r), J_b⁺, N_b (6×(6−r), its null space) and U⊥ (c×(c−r), its left
+// null space), B = −J_b⁺J_c,act − N_b F⁻¹ Eᵀ, F = N_bᵀA_bbN_b, E = (T₀ᵀ A)[N_b; 0] with
+// T₀ = [−J_b⁺J_c,act; I] (the base directions the contacts leave free, moved A-orthogonally
+// out of T), and C = U⊥ᵀ J_c,act.
+// Why: with Q (k×(k−d)) an orthonormal basis of null C, Z = [T Q, [N_b; 0]] spans null J_c and
+// ZᵀAZ is block-diagonal, so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ gives, as S Z = [Q, 0], Φ = Q (QᵀHQ)⁻¹ Qᵀ,
+// the H-constrained inverse of H on null C (= L⁻ᵀΠL⁻¹), whose pseudo-inverse is P H P. The dense
 // definitions are checked against these in tests/wbc/contact_space_test.cpp.
 class ContactSpace {
  public:
-  // `contact_sites`: the sole site of each foot in contact (1 or 2); rows are [lin; ang] per site.
-  // Throws std::logic_error for another count or a model without a free-floating base (nv ≠ nu + 6):
-  // both are programming errors, not bad input.
-  ContactSpace(const robot::RobotView& robot, std::vector<int> contact_sites);
+  // `contacts`: 1 or 2 contacts, none of type None, in row order (put a Sole6 first when there is
+  // one: that selects the fast path). Throws std::logic_error for another count, a None contact or
+  // a model without a free-floating base (nv ≠ nu + 6): programming errors, not bad input.
+  ContactSpace(const robot::RobotView& robot, std::vector<Contact> contacts);
 
-  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, J_c1,base, H,
-  // C Cᵀ or WᵀW is numerically singular beyond the documented tolerance (see conditionTolerance()).
+  // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, J_c1,base (fast
+  // path), F (general path), H, C Cᵀ or WᵀW is numerically singular beyond the documented
+  // tolerance (see conditionTolerance()).
   bool compute();
 
-  // Rows c = 6 × feet.
+  // Rows c = Σ contactRows over the contacts.
   int rows() const { return c_; }
-  // Sites in contact, in row order.
-  const std::vector<int>& sites() const { return sites_; }
+  // The contacts, in row order.
+  const std::vector<Contact>& contacts() const { return contacts_; }
+  // First row of contact i.
+  int rowOffset(int i) const { return offset_[i]; }
+  // True when the first contact is a Sole6 (sparse leg-column B).
+  bool fastPath() const { return fast_; }
 
-  // Contact Jacobian J_c, W, c×n: per foot [linear at sole; angular].
+  // Contact Jacobian J_c, W, c×n: per contact its rows (see wbc/contact.hpp).
   const Eigen::MatrixXd& Jc() const { return Jc_; }
   // J̇_c q̇, c.
   const Eigen::VectorXd& JcDotQdot() const { return JcDotQdot_; }
@@ -90,26 +99,29 @@ class ContactSpace {
   Eigen::MatrixXd JbarcT() const;
   // λ = λ₀ − J̄_cᵀ Sᵀ τ: the predicted contact wrench (c) for joint torques τ (k), eq. 3.
   void wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> lambda) const;
-  // g = row `row` of J̄_cᵀ Sᵀ (k), so that λ_row = λ₀,row − g·τ.
-  void wrenchRow(int row, Eigen::Ref<Eigen::VectorXd> g) const;
+  // g = wᵀ J̄_cᵀ Sᵀ (k) for row weights w (c), so that w·λ = w·λ₀ − g·τ.
+  void wrenchFunctional(const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::VectorXd> g) const;
   // Constrained drift q̈₀ = −A⁻¹N_cᵀ(b+g) − J̄_c J̇_c q̇ = A⁻¹(J_cᵀλ₀ − b − g): q̈ at τ = 0, n.
   const Eigen::VectorXd& qddDrift() const { return qddDrift_; }
   // Predicted contact wrench at τ = 0: λ₀ = J̄_cᵀ(b+g) − Λ_c J̇_c q̇, c.
   const Eigen::VectorXd& lambdaDrift() const { return lambdaDrift_; }
-  // Rank of Φ found by the last compute(): k in single support, k − 6 in double support.
+  // Rank of Φ found by the last compute(): k − d (k with one contact or none left on q̈_a).
   int phiRank() const { return phi_rank_; }
-  // Cholesky pivots (of Λ_c⁻¹, H, C Cᵀ and WᵀW) below this fraction of the largest pivot of the same
-  // matrix count as zero, as does an LU reciprocal-condition estimate of J_c1,base below it;
+  // Internal wrenches Z (c×d): contact wrenches λ = Z y that balance on the base (J_c,baseᵀ Z = 0),
+  // so τ = J_c,actᵀ Z y changes λ by −Z y and no acceleration. d = c − rank J_c,base (0: none).
+  const Eigen::Ref<const Eigen::MatrixXd> internalWrenches() const { return Zint_.leftCols(d_); }
+  // Cholesky pivots (of Λ_c⁻¹, F, H, C Cᵀ and WᵀW) below this fraction of the largest pivot of the
+  // same matrix count as zero, as does an LU reciprocal-condition estimate of J_c1,base below it;
   // compute() then fails. Pivots lie inside the eigenvalue range, so a failure means a condition
-  // number above 1/conditionTolerance() (not every such matrix is caught).
+  // number above 1/conditionTolerance() (not every such matrix is caught). Singular values of
+  // J_c,base below it times the largest count as zero (the base directions the contacts leave free).
   static constexpr double conditionTolerance() { return 1e-9; }
 
-  // JT = J T (rows×k): a Jacobian J (rows×n) in actuated coordinates, first foot fixed.
-  // J Ū = (J T) P.
+  // JT = J T (rows×k): a Jacobian J (rows×n) in actuated coordinates. J Ū = (J T) P.
   void reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const;
   // q̇ = T q̇_a: an actuated vector (k) lifted to all n coordinates.
   void lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const;
-  // x ← P x for each column of x (k×cols); identity in single support.
+  // x ← P x for each column of x (k×cols); identity when d = 0.
   void project(Eigen::Ref<Eigen::MatrixXd> x) const;
   // X ← R X with R = Π L⁻¹ (k×k), a square root of Φ: Φ = Rᵀ R, so Yᵀ Φ Y = (RY)ᵀ(RY).
   void applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const;
@@ -119,27 +131,51 @@ class ContactSpace {
   void applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
  private:
+  // Fast path: B from the first contact's 6×6 base block, C = J_c2 T, Z from the rigid transport
+  // of the second contact's wrench to the first. False if J_c1,base is near-singular.
+  bool computeFastBase();
+  // General path: B, C and Z from the SVD of the stacked base block. False if F is near-singular.
+  bool computeGeneralBase();
+  // H = Tᵀ A T from B on the leg columns. False if H is near-singular.
+  bool computeH();
+  // Cn, Wn from C (d×k, in Cn_): orthonormalized rows of C and columns of W = L⁻¹Cᵀ.
+  bool orthonormalizeConstraints();
   // X ← Π X (k×cols).
   void applyPi(Eigen::Ref<Eigen::MatrixXd> X) const;
 
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
+  // Matrices of at most 12 rows and 6 or 12 columns, or at most 6×6, kept off the heap.
+  using MatrixC6 = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxContactRows, 6>;
+  using MatrixCC = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxContactRows>;
+  using Matrix66 = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
   const robot::RobotView& robot_;
-  std::vector<int> sites_;
+  std::vector<Contact> contacts_;
+  std::vector<int> offset_;
   int n_, k_, c_;
-  // J_c (c×n), J_cᵀ and X = D^(-1/2) L⁻ᵀ J_cᵀ (n×c; Λ_c⁻¹ = XᵀX), Λ_c⁻¹ (c×c, lower).
-  Eigen::MatrixXd Jc_, JcT_, X_, LcInv_;
+  bool fast_;
+  // J_c (c×n), J_cᵀ and X = D^(-1/2) L⁻ᵀ J_cᵀ (n×c; Λ_c⁻¹ = XᵀX), Λ_c⁻¹ (c×c, lower); J6: 6×n scratch.
+  Eigen::MatrixXd Jc_, JcT_, X_, LcInv_, J6_;
   Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, xb_;
   Eigen::LLT<Eigen::MatrixXd> llt_c_;
   mutable Eigen::VectorXd tmp_n_, tmp_n2_, tmp_c_;
-  // Actuated indices of the first foot's leg joints (the nonzero columns of J_c1,act), s.
+  // Actuated indices of the columns B may fill, s: the first foot's leg joints (fast path), or all
+  // k (general path).
   std::vector<int> leg_;
-  // Reduced coordinates: B on the leg columns (6×s), H (k×k); double support: Cn (6×k) and
-  // Wn (k×6) with orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and
-  // Π = I − Wn Wnᵀ. Scratch: J_c1 on the leg columns and A_bb B (6×s), A_ab B (k×s), BᵀA_bbB (s×s).
+  // Reduced coordinates: B on the leg columns (6×s), H (k×k); Cn (d×k) and Wn (k×d) with
+  // orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and Π = I − Wn Wnᵀ.
+  // Scratch: J_c1 on the leg columns and A_bb B (6×s), A_ab B (k×s), BᵀA_bbB (s×s).
   Eigen::MatrixXd B_, H_, Cn_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
+  // General path scratch: A_ab N_b and E (k×(6−r)).
+  Eigen::MatrixXd AabN_, E_;
+  // Internal wrenches Z (c×d, stored c×12).
+  MatrixCC Zint_;
+  // SVD of the stacked base block (general path).
+  Eigen::JacobiSVD<MatrixC6, Eigen::FullPivHouseholderQRPreconditioner> svd_base_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
   Eigen::LLT<Eigen::MatrixXd> llt_H_;
   mutable Eigen::VectorXd tmp_k_;
+  // Rows d of C (constraints left on q̈_a).
+  int d_ = 0;
   int phi_rank_ = 0;
 };
 

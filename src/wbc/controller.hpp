@@ -1,6 +1,7 @@
 // The paper's contact-consistent whole-body controller (eqs. 1-17; controller-math.md §§1-4):
-// tasks through Φ-weighted inverses in the actuated space, the stance foot's vertical moment
-// constraint in the task null space, and a weak posture level below both.
+// a task stack (wbc/task.hpp) through Φ-weighted inverses in the actuated space, the stance
+// foot's vertical moment constraint in the task null space, and a weak posture level below both,
+// for any contact set of wbc/contact.hpp. Tasks and contact sets are data, sized at construction.
 // n = nv (6 + k), k = nu actuated joints. World frame W, SI units. compute() does not allocate.
 #pragma once
 
@@ -8,22 +9,14 @@
 #include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "robot/robot_view.hpp"
+#include "wbc/contact.hpp"
 #include "wbc/contact_space.hpp"
+#include "wbc/task.hpp"
 
 namespace armswing::wbc {
-
-// Which feet are constrained: both, or only the named stance foot (the other is the swing foot).
-enum class Support { Double = 0, Left = 1, Right = 2 };
-
-// Model ids of the frames the tasks and contacts use.
-struct FrameIds {
-  // Sole sites, [left, right].
-  std::array<int, 2> sole_site;
-  // Bodies with an orientation task.
-  int pelvis, torso, head;
-};
 
 // Task and posture gains: ẍ_ref = ẍ_d + kd (ẋ_d − ẋ) + kp (x_d − x).
 struct Gains {
@@ -41,23 +34,13 @@ struct FootMomentPolicy {
   double limit_Nm = 0.0;
 };
 
-// Desired task trajectories for one tick (orientation tasks hold R_d with zero ω_d, ω̇_d).
+// What the controller is asked for on one tick (make one with WholeBodyController::makeReference).
 struct TaskReference {
-  // Contact schedule.
-  Support support = Support::Double;
-  // Horizontal COM: m, m/s, m/s².
-  Eigen::Vector2d p_W_com = Eigen::Vector2d::Zero(), v_W_com = Eigen::Vector2d::Zero(),
-                  a_W_com = Eigen::Vector2d::Zero();
-  // Pelvis (hip) height: m, m/s, m/s².
-  double z_W_pelvis = 0.9, vz_W_pelvis = 0.0, az_W_pelvis = 0.0;
-  // Desired orientations of pelvis, torso (chest) and head.
-  Eigen::Matrix3d R_W_pelvis = Eigen::Matrix3d::Identity(), R_W_torso = Eigen::Matrix3d::Identity(),
-                  R_W_head = Eigen::Matrix3d::Identity();
-  // Swing sole: m, m/s, m/s², and orientation (single support only).
-  Eigen::Vector3d p_W_swing = Eigen::Vector3d::Zero(), v_W_swing = Eigen::Vector3d::Zero(),
-                  a_W_swing = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d R_W_swing = Eigen::Matrix3d::Identity();
-  // Desired share of the vertical load on the left foot in double support (0..1).
+  // What each foot touches: one of the controller's contact sets.
+  ContactSet contacts;
+  // One target per task of the stack, in stack order (inactive tasks' targets are ignored).
+  std::vector<TaskTarget> targets;
+  // Desired share of the vertical load on the left foot when both feet are in contact (0..1).
   double load_share_left = 0.5;
 };
 
@@ -73,19 +56,20 @@ enum class ControlStatus { Ok = 0, SingularContact, SingularTask, NonFinite };
 struct ControlResult {
   // Joint torques τ, k, N·m (after the torque limits).
   Eigen::VectorXd tau;
-  // Predicted contact wrench per foot [f (N); m (N·m) about the sole centre], W; zero when airborne.
+  // Predicted contact wrench per foot [f (N); m (N·m) about its sole site], W; zero when airborne.
   std::array<Eigen::Matrix<double, 6, 1>, 2> wrench_pred;
-  // Stance-foot vertical moment of the task torque alone, and after the constraint, N·m.
+  // Stance-foot vertical moment (W z, about its contact site) of the task torque alone, and after
+  // the constraint, N·m; zero unless exactly one foot is in contact.
   double m_z_task = 0.0, m_z_pred = 0.0;
-  // Task errors: horizontal COM (m), swing sole position (m), orientations (rad).
-  double err_com = 0.0, err_swing_pos = 0.0, err_swing_ori = 0.0;
-  double err_pelvis_ori = 0.0, err_chest_ori = 0.0, err_head_ori = 0.0, err_pelvis_z = 0.0;
+  // Error norm per task of the stack (m or rad; 0 for a task inactive this tick).
+  Eigen::VectorXd task_error;
   // Number of joints whose torque was clipped to its limit this tick.
   int saturated = 0;
   // Smallest over largest pivot of Λ*⁻¹'s pivoted Cholesky (LDLT) this tick, dimensionless; 0 if
   // the contact space failed first (see taskPivotTolerance()).
   double task_pivot_ratio = 0.0;
-  // True on a tick where the moment level was wanted (single support, policy limited) but dropped
+  // True on a tick where the moment level was wanted (one foot in contact, Sole6 or Line5, policy
+  // limited) but dropped
   // because G Φ⁻¹ Gᵀ was negligible (the torques cannot change m_z outside the tasks).
   bool moment_level_dropped = false;
   // Per actuated joint (k): 1 if the joint is inside its range_margin of a range limit on this
@@ -96,31 +80,42 @@ struct ControlResult {
   ControlStatus status = ControlStatus::Ok;
 };
 
-// Task-space quantities of one support mode, sized once (m task rows).
+// Task-space quantities of one contact set, sized once (m task rows).
 struct ModeWorkspace;
 
 // The controller. Holds a reference to the robot view, which the caller updates each tick.
 class WholeBodyController {
  public:
-  // `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric bounds;
-  // `range_margin` (k, rad): within this distance of a range limit the posture level pushes the
-  // joint back (0 = off; meant for joints no task holds, i.e. the arms).
+  // `tasks`: the stack, in row order. `contact_sets`: every contact set compute() will be asked
+  // for (each gets its workspace now). `sole_sites` [left, right]: where each foot's predicted
+  // wrench is reported. `q_nominal` (k, rad): posture targets; `torque_limit` (k, N·m): symmetric
+  // bounds; `range_margin` (k, rad): within this distance of a range limit the posture level
+  // pushes the joint back (0 = off; meant for joints no task holds, i.e. the arms).
   // Throws std::logic_error if a q_nominal[i] with range_margin[i] > 0 lies inside its margin
-  // (below q_lo + margin or above q_hi − margin): the spring would act from the first tick on.
-  WholeBodyController(const robot::RobotView& robot, const FrameIds& ids, const Eigen::VectorXd& q_nominal,
+  // (below q_lo + margin or above q_hi − margin): the spring would act from the first tick on;
+  // or if a contact set has no contact.
+  WholeBodyController(const robot::RobotView& robot, std::vector<TaskSpec> tasks, const std::vector<ContactSet>& contact_sets,
+                      const std::array<int, 2>& sole_sites, const Eigen::VectorXd& q_nominal,
                       const Eigen::VectorXd& torque_limit, const Eigen::VectorXd& range_margin, const Gains& gains);
   ~WholeBodyController();
 
   // Sets how the stance foot's vertical moment is treated from the next tick on.
   void setFootMomentPolicy(const FootMomentPolicy& policy) { moment_policy_ = policy; }
 
-  // One control tick for the robot's current state. Allocation-free.
+  // A reference with a target sized for every task (allocates; build once, fill every tick).
+  TaskReference makeReference() const;
+  // One control tick for the robot's current state. Allocation-free. Throws std::logic_error for
+  // a contact set the controller was not built for.
   const ControlResult& compute(const TaskReference& ref);
 
+  // The stack, in row order.
+  const std::vector<TaskSpec>& tasks() const { return tasks_; }
+  // Index of the task named `name`; throws std::logic_error if there is none.
+  int taskIndex(const std::string& name) const;
   // Range-keeping margin per actuated joint (k, rad; 0 = none).
   const Eigen::VectorXd& rangeMargin() const { return range_margin_; }
-  // The contact space of the last tick's support mode (for tests and diagnostics).
-  const ContactSpace& contactSpace(Support s) const;
+  // The contact space of a contact set, as of the last tick that used it (tests, diagnostics).
+  const ContactSpace& contactSpace(const ContactSet& contacts) const;
   // Relative pivot tolerance of Λ*⁻¹ (m×m; LDLT pivots, see choleskyPivotRatio): a smaller ratio
   // gives SingularTask. It is the contact space's tolerance, and physically far past any motor:
   // near a rank loss (straight knees) the task torque grows as c·a/√ratio, with a the acceleration
@@ -131,28 +126,37 @@ class WholeBodyController {
   // support) and ≥ 2e-4 (double). Above the tolerance, torques beyond the limits are clipped and
   // counted in ControlResult::saturated.
   static constexpr double taskPivotTolerance() { return ContactSpace::conditionTolerance(); }
-  // Task rows of a support mode: 12 in double support, 18 in single support.
-  static int taskRows(Support s) { return s == Support::Double ? 12 : 18; }
-  // Stacked task Jacobian J (m×n), J̇q̇ (m) and commanded ẍ_ref (m) of the last tick in mode s.
-  const Eigen::MatrixXd& taskJacobian(Support s) const;
-  const Eigen::VectorXd& taskBiasAcceleration(Support s) const;
-  const Eigen::VectorXd& taskAccelerationRef(Support s) const;
-  // N*ᵀ (k×k) of the last tick in mode s, formed on request (the tick applies it as factors and
+  // Task rows m of a contact set (the active tasks' rows).
+  int taskRows(const ContactSet& contacts) const;
+  // Stacked task Jacobian J (m×n), J̇q̇ (m) and commanded ẍ_ref (m) of the last tick in a set.
+  const Eigen::MatrixXd& taskJacobian(const ContactSet& contacts) const;
+  const Eigen::VectorXd& taskBiasAcceleration(const ContactSet& contacts) const;
+  const Eigen::VectorXd& taskAccelerationRef(const ContactSet& contacts) const;
+  // N*ᵀ (k×k) of the last tick in a set, formed on request (the tick applies it as factors and
   // does not form it). Allocates; for tests and diagnostics.
-  Eigen::MatrixXd taskNullSpaceT(Support s) const;
-  // Predicted q̈ (n) for a torque τ (k) in mode s, from the last tick's contact space (eq. 2).
+  Eigen::MatrixXd taskNullSpaceT(const ContactSet& contacts) const;
+  // Predicted q̈ (n) for a torque τ (k) in a set, from its last tick's contact space (eq. 2).
   // Allocation-free when qdd already has size n.
-  void predictAcceleration(Support s, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const;
+  void predictAcceleration(const ContactSet& contacts, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) const;
 
  private:
-  // Fills J, J̇q̇, ẍ_ref and the errors for the tasks of mode s.
+  // The workspace of a contact set; throws std::logic_error if it was not built.
+  ModeWorkspace& mode(const ContactSet& contacts) const;
+  // Fills J, J̇q̇, ẍ_ref and the errors for the active tasks of a workspace.
   void buildTasks(ModeWorkspace& w, const TaskReference& ref);
-  // Adds a double-support internal-force torque that moves the load toward the desired share.
-  // Returns Ok, or why its 6×6 normal matrix could not be factored (τ is then unchanged).
+  // The posture torque τ_post = Φ⁺(q̈_post − c_s) (controller-math.md §4) with range keeping.
+  void postureTorque(ModeWorkspace& w);
+  // The foot-moment level (eqs. 13-17) into w.tau_null, when one foot carries a moment.
+  void momentLevel(ModeWorkspace& w);
+  // Adds an internal-force torque that moves the load toward the desired share when both feet
+  // are in contact. Returns Ok, or why its normal matrix could not be factored (τ is then unchanged).
   ControlStatus distributeLoad(ModeWorkspace& w, const TaskReference& ref);
+  // Clips τ to the limits and fills the predicted wrenches.
+  void finishTorque(ModeWorkspace& w);
 
   const robot::RobotView& robot_;
-  FrameIds ids_;
+  std::vector<TaskSpec> tasks_;
+  std::array<int, 2> sole_sites_;
   Eigen::VectorXd q_nominal_, torque_limit_;
   // Actuated joint ranges (rad) from the model, and the range-keeping margins (rad).
   Eigen::VectorXd q_lo_, q_hi_, range_margin_;
@@ -163,7 +167,7 @@ class WholeBodyController {
   Gains gains_;
   FootMomentPolicy moment_policy_;
   int n_, k_;
-  std::array<std::unique_ptr<ModeWorkspace>, 3> modes_;
+  std::vector<std::unique_ptr<ModeWorkspace>> modes_;
   ControlResult result_;
 };
 

@@ -54,7 +54,7 @@ TEST_P(DynamicGait, ZmpOfThePlannedComTracksTheReference) {
     max_error = std::max(max_error, error);
     sum_error += error;
     ++n;
-    if (s.support == Support::Double) continue;
+    if (s.contacts.stanceFoot() == -1) continue;
     const Footstep& f = plan.footsteps()[static_cast<std::size_t>(s.step_index - 1)];
     if (t > f.t_liftoff + 0.05 && t < f.t_touchdown - 0.05) {
       max_error_mid_swing = std::max(max_error_mid_swing, error);
@@ -72,8 +72,8 @@ TEST_P(DynamicGait, ZmpStaysUnderTheStanceFootInSingleSupport) {
   const GaitPlan plan(dynamicPreset(GetParam()));
   for (double t = 0.0; t <= plan.duration(); t += 0.001) {
     const GaitSample s = at(plan, t);
-    if (s.support == Support::Double) continue;
-    const Eigen::Vector3d& p_W_stance = s.support == Support::Left ? s.p_W_soleL : s.p_W_soleR;
+    if (s.contacts.stanceFoot() == -1) continue;
+    const Eigen::Vector3d& p_W_stance = s.contacts.stanceFoot() == 0 ? s.p_W_soleL : s.p_W_soleR;
     const Eigen::Vector2d offset = modelZmp(plan, s) - p_W_stance.head<2>();
     EXPECT_LT(std::abs(offset.x()), 0.1) << t;
     EXPECT_LT(std::abs(offset.y()), 0.05) << t;

@@ -49,27 +49,27 @@ TEST(GaitPlan, TimelineAlternatesSupportRightFootFirst) {
   const GaitParams p = staticPreset();
   const GaitPlan plan(p);
   const double ds = 0.8;
-  EXPECT_EQ(at(plan, -1.0).support, Support::Double);
+  EXPECT_EQ(at(plan, -1.0).contacts.stanceFoot(), -1);
   EXPECT_EQ(at(plan, -1.0).step_index, 0);
-  EXPECT_EQ(at(plan, 0.5).support, Support::Double);
+  EXPECT_EQ(at(plan, 0.5).contacts.stanceFoot(), -1);
   EXPECT_EQ(at(plan, 0.5).step_index, 0);
   for (int k = 1; k <= p.steps; ++k) {
     const double t0 = stepStart(p, k);
     const GaitSample ds_mid = at(plan, t0 + 0.5 * ds);
-    EXPECT_EQ(ds_mid.support, Support::Double) << k;
+    EXPECT_EQ(ds_mid.contacts.stanceFoot(), -1) << k;
     EXPECT_EQ(ds_mid.step_index, k);
     const GaitSample ss_mid = at(plan, t0 + ds + 0.5 * (p.half_period - ds));
     // Right foot swings on odd steps, so the left foot is the stance foot.
-    EXPECT_EQ(ss_mid.support, k % 2 == 1 ? Support::Left : Support::Right) << k;
+    EXPECT_EQ(ss_mid.contacts.stanceFoot(), k % 2 == 1 ? 0 : 1) << k;
     EXPECT_EQ(ss_mid.step_index, k);
     EXPECT_EQ(plan.footsteps()[static_cast<std::size_t>(k - 1)].left, k % 2 == 0);
   }
   const double t_final = stepStart(p, p.steps + 1);
-  EXPECT_EQ(at(plan, t_final + 0.1).support, Support::Double);
+  EXPECT_EQ(at(plan, t_final + 0.1).contacts.stanceFoot(), -1);
   EXPECT_EQ(at(plan, t_final + 0.1).step_index, p.steps + 1);
   EXPECT_EQ(at(plan, plan.duration() - 0.01).step_index, p.steps + 1);
   EXPECT_EQ(at(plan, plan.duration() + 1.0).step_index, p.steps + 1);
-  EXPECT_EQ(at(plan, plan.duration() + 1.0).support, Support::Double);
+  EXPECT_EQ(at(plan, plan.duration() + 1.0).contacts.stanceFoot(), -1);
 }
 
 TEST(GaitPlan, LeftFootFirstFlipsTheSequence) {
@@ -80,7 +80,7 @@ TEST(GaitPlan, LeftFootFirstFlipsTheSequence) {
     EXPECT_EQ(plan.footsteps()[static_cast<std::size_t>(k - 1)].left, k % 2 == 1);
     const Footstep& f = plan.footsteps()[static_cast<std::size_t>(k - 1)];
     const GaitSample ss_mid = at(plan, f.t_liftoff + 0.1);
-    EXPECT_EQ(ss_mid.support, k % 2 == 1 ? Support::Right : Support::Left);
+    EXPECT_EQ(ss_mid.contacts.stanceFoot(), k % 2 == 1 ? 1 : 0);
   }
 }
 
@@ -145,7 +145,7 @@ TEST(GaitPlan, SwingTrajectoryIsContinuousAndPeaksAtMidSwing) {
     EXPECT_LT((sole(landing) - f.p_W_sole).norm(), 1e-9);
     EXPECT_LT((sole(landed) - f.p_W_sole).norm(), 1e-9);
     EXPECT_LT(landing.v_W_swing.norm(), 1e-6);
-    EXPECT_EQ(landed.support, Support::Double);
+    EXPECT_EQ(landed.contacts.stanceFoot(), -1);
     // Mid swing: peak height above the start, horizontally half way.
     const GaitSample mid = at(plan, 0.5 * (f.t_liftoff + f.t_touchdown));
     EXPECT_NEAR(mid.p_W_swing.z(), p_W_start.z() + p.swing_height, 1e-12);

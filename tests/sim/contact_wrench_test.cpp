@@ -209,8 +209,8 @@ TEST(ContactWrench, FreeDynamicWalkStanceMomentIsThePredictedOne) {
   std::vector<Sample> samples;
   while (session.tick() == experiment::SessionStatus::Running) {
     const experiment::TickRecord& r = session.record();
-    if (r.support == gait::Support::Double || r.step_index < 3 || r.step_index > steps - 2) continue;
-    const int stance = r.support == gait::Support::Left ? 0 : 1;
+    if (r.contacts.stanceFoot() == -1 || r.step_index < 3 || r.step_index > steps - 2) continue;
+    const int stance = r.contacts.stanceFoot() == 0 ? 0 : 1;
     samples.push_back({r.step_index, r.wrench_meas[stance].m_W_sole.z(), r.wrench_pred[stance][5]});
     // The controller's own single-support m_z is the same number as its wrench's.
     EXPECT_DOUBLE_EQ(r.control->m_z_pred, samples.back().mz_pred_Nm) << r.time;

@@ -1,6 +1,6 @@
 // The contact space's factored operators equal the dense definitions of controller-math.md §2
-// (Φ = S A⁻¹N_cᵀSᵀ, its pseudo-inverse by eigen-decomposition, Ū = A⁻¹N_cᵀSᵀΦ⁺), in double and
-// single support, on the full human.
+// (Φ = S A⁻¹N_cᵀSᵀ, its pseudo-inverse by eigen-decomposition, Ū = A⁻¹N_cᵀSᵀΦ⁺) for every
+// contact type alone and in mixed pairs (fast and general paths), on the full human.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/contact_sets.hpp"
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
 #include "robot/robot_view.hpp"
@@ -18,17 +19,25 @@ namespace {
 
 using test::HumanFixture;
 
-class ContactSpaceOperators : public ::testing::TestWithParam<int> {};
+// The contacts of a named set, a Sole6 first (as the controller orders them).
+std::vector<wbc::Contact> orderedContacts(const wbc::ContactSet& set) {
+  std::vector<wbc::Contact> out;
+  for (int i = 0; i < 2; ++i) {
+    const int foot = set[1].type == wbc::ContactType::Sole6 && set[0].type != wbc::ContactType::Sole6 ? 1 - i : i;
+    if (set[foot].type != wbc::ContactType::None) out.push_back(set[foot]);
+  }
+  return out;
+}
+
+class ContactSpaceOperators : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
   HumanFixture f;
   const mjModel* m = f.model.get();
   robot::RobotView view(m);
   view.update(f.data->qpos, f.data->qvel);
-  const int sole_l = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteL);
-  const int sole_r = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteR);
-  const int feet = GetParam();
-  wbc::ContactSpace cs(view, feet == 2 ? std::vector<int>{sole_l, sole_r} : std::vector<int>{sole_r});
+  const experiment::WalkFrames frames = experiment::walkFrames(m);
+  wbc::ContactSpace cs(view, orderedContacts(test::contactSetNamed(frames, GetParam())));
   ASSERT_TRUE(cs.compute());
   const int n = view.nv(), k = view.nu();
 
@@ -84,28 +93,33 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
   EXPECT_LT((JstarT.transpose() - J * Ubar).norm(), 1e-9 * (J * Ubar).norm());
 }
 
-// A contact set of other than one or two feet is a programming error (std::logic_error), not bad
-// input (std::invalid_argument, which the command line reports as a usage error).
-TEST(ContactSpaceInvariants, FootCountOtherThanOneOrTwoIsALogicError) {
+// A contact set of other than one or two contacts, or with a None contact, is a programming error
+// (std::logic_error), not bad input (std::invalid_argument, which the command line reports as a
+// usage error).
+TEST(ContactSpaceInvariants, ContactCountOtherThanOneOrTwoIsALogicError) {
   HumanFixture f;
   const mjModel* m = f.model.get();
   robot::RobotView view(m);
   const int sole_l = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteL);
   const int sole_r = mj_name2id(m, mjOBJ_SITE, model::names::kSoleSiteR);
-  for (const std::vector<int>& sites : {std::vector<int>{}, std::vector<int>{sole_l, sole_r, sole_l}}) {
+  const wbc::Contact flat_l{wbc::ContactType::Sole6, sole_l}, flat_r{wbc::ContactType::Sole6, sole_r};
+  const std::vector<std::vector<wbc::Contact>> bad{{}, {flat_l, flat_r, flat_l}, {wbc::Contact{}}};
+  for (const std::vector<wbc::Contact>& contacts : bad) {
     try {
-      wbc::ContactSpace cs(view, sites);
-      ADD_FAILURE() << sites.size() << " feet accepted";
+      wbc::ContactSpace cs(view, contacts);
+      ADD_FAILURE() << contacts.size() << " contacts accepted";
     } catch (const std::invalid_argument& e) {
-      ADD_FAILURE() << "invalid_argument for " << sites.size() << " feet: " << e.what();
+      ADD_FAILURE() << "invalid_argument for " << contacts.size() << " contacts: " << e.what();
     } catch (const std::logic_error& e) {
-      EXPECT_NE(std::string(e.what()).find("1 or 2 feet"), std::string::npos) << e.what();
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("1 or 2 contacts") != std::string::npos || what.find("None") != std::string::npos)
+          << what;
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Feet, ContactSpaceOperators, ::testing::Values(2, 1),
-                         [](const auto& info) { return std::string(info.param == 2 ? "Double" : "Single"); });
+INSTANTIATE_TEST_SUITE_P(ContactSets, ContactSpaceOperators, ::testing::ValuesIn(test::kAllContactSets),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace armswing

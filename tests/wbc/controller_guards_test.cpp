@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/contact_sets.hpp"
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
 #include "robot/robot_view.hpp"
@@ -21,7 +22,6 @@ namespace armswing {
 namespace {
 
 using wbc::ControlStatus;
-using wbc::Support;
 
 // True for the shoulder and elbow joints, the ones no task holds.
 bool isArmJoint(const std::string& name) { return name.rfind("shoulder_", 0) == 0 || name.rfind("elbow_", 0) == 0; }
@@ -31,7 +31,7 @@ bool isArmJoint(const std::string& name) { return name.rfind("shoulder_", 0) == 
 struct GuardRig {
   test::HumanFixture f{3, 0.02, 0.1};
   std::unique_ptr<robot::RobotView> view;
-  wbc::FrameIds ids;
+  experiment::WalkFrames frames;
   Eigen::VectorXd q_nom, torque_limit, range_margin;
   std::unique_ptr<wbc::WholeBodyController> ctrl;
 
@@ -51,12 +51,14 @@ struct GuardRig {
     mj_forward(m, f.data.get());
     view = std::make_unique<robot::RobotView>(m);
     view->update(f.data->qpos, f.data->qvel);
-    namespace names = model::names;
-    ids = {{mj_name2id(m, mjOBJ_SITE, names::kSoleSiteL), mj_name2id(m, mjOBJ_SITE, names::kSoleSiteR)},
-           mj_name2id(m, mjOBJ_BODY, names::kPelvis), mj_name2id(m, mjOBJ_BODY, names::kTorso),
-           mj_name2id(m, mjOBJ_BODY, names::kHead)};
+    frames = experiment::walkFrames(m);
     q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, k);
-    ctrl = std::make_unique<wbc::WholeBodyController>(*view, ids, q_nom, torque_limit, range_margin, wbc::Gains{});
+    ctrl = controllerWith(q_nom, range_margin);
+  }
+
+  // A controller on this rig's view with nominal angles q and range margins.
+  std::unique_ptr<wbc::WholeBodyController> controllerWith(const Eigen::VectorXd& q, const Eigen::VectorXd& margin) const {
+    return test::makePaperController(*view, frames, q, torque_limit, margin);
   }
 
   // Actuated index of a joint by name.
@@ -64,19 +66,9 @@ struct GuardRig {
     return mj_name2id(f.model.get(), mjOBJ_JOINT, name) - 1;  // joint 0 is the free joint
   }
 
-  // A reference that holds the current pose in support s.
-  wbc::TaskReference holdReference(Support s) const {
-    wbc::TaskReference ref;
-    ref.support = s;
-    ref.p_W_com = view->p_W_com().head<2>();
-    ref.z_W_pelvis = view->p_W_body(ids.pelvis).z();
-    ref.R_W_pelvis = view->R_W_body(ids.pelvis);
-    ref.R_W_torso = view->R_W_body(ids.torso);
-    ref.R_W_head = view->R_W_body(ids.head);
-    const int swing = ids.sole_site[s == Support::Left ? 1 : 0];
-    ref.p_W_swing = view->p_W_site(swing) + Eigen::Vector3d(0.0, 0.0, 0.01);
-    ref.R_W_swing = view->R_W_site(swing);
-    return ref;
+  // A reference that holds the current pose in the named contact set.
+  wbc::TaskReference holdReference(const std::string& set) const {
+    return test::holdReference(*ctrl, *view, frames, test::contactSetNamed(frames, set));
   }
 };
 
@@ -110,36 +102,36 @@ TEST(ControllerGuards, PivotedFactorizationRevealsAWeakDirectionPlainCholeskyMis
 
 TEST(ControllerGuards, RegularTicksAreOkWithAWellConditionedTaskInertia) {
   GuardRig rig;
-  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+  for (const std::string& s : test::kAllContactSets) {
     const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));
-    EXPECT_EQ(r.status, ControlStatus::Ok) << int(s);
-    EXPECT_GE(r.task_pivot_ratio, wbc::WholeBodyController::taskPivotTolerance()) << int(s);
+    EXPECT_EQ(r.status, ControlStatus::Ok) << s;
+    EXPECT_GE(r.task_pivot_ratio, wbc::WholeBodyController::taskPivotTolerance()) << s;
     EXPECT_LE(r.task_pivot_ratio, 1.0);
   }
 }
 
 TEST(ControllerGuards, NonFiniteReferenceGivesNonFinite) {
   GuardRig rig;
-  for (Support s : {Support::Double, Support::Left}) {
+  for (const std::string& s : {"Double", "Left", "HeelFlat", "ToeRight"}) {
     wbc::TaskReference ref = rig.holdReference(s);
-    ref.a_W_com.x() = std::numeric_limits<double>::infinity();
-    EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite) << int(s);
+    ref.targets[experiment::kTaskCom].a.x() = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite) << s;
   }
   // The double-support load share feeds the internal-force solve.
-  wbc::TaskReference ref = rig.holdReference(Support::Double);
+  wbc::TaskReference ref = rig.holdReference("Double");
   ref.load_share_left = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite);
   // And the controller recovers on the next regular tick.
-  EXPECT_EQ(rig.ctrl->compute(rig.holdReference(Support::Double)).status, ControlStatus::Ok);
+  EXPECT_EQ(rig.ctrl->compute(rig.holdReference("Double")).status, ControlStatus::Ok);
 }
 
 TEST(ControllerGuards, MomentLevelIsKeptOnRegularTicks) {
   GuardRig rig;
   rig.ctrl->setFootMomentPolicy({true, 0.0});
-  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+  for (const std::string& s : test::kAllContactSets) {
     const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));
     ASSERT_EQ(r.status, ControlStatus::Ok);
-    EXPECT_FALSE(r.moment_level_dropped) << int(s);
+    EXPECT_FALSE(r.moment_level_dropped) << s;
   }
 }
 
@@ -167,18 +159,18 @@ TEST(ControllerGuards, MomentLevelDroppedWhenNoTorqueOutsideTheTasksCanTurnTheFo
     std::copy(qpos.begin(), qpos.end(), d->qpos);
     std::copy(qvel.begin(), qvel.end(), d->qvel);
   });
-  for (Support s : {Support::Left, Support::Right}) {
+  for (const std::string& s : {"Left", "Right", "HeelLeft"}) {
     rig.ctrl->setFootMomentPolicy({true, 0.0});
     const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));
-    ASSERT_EQ(r.status, ControlStatus::Ok) << int(s);
-    EXPECT_TRUE(r.moment_level_dropped) << int(s);
+    ASSERT_EQ(r.status, ControlStatus::Ok) << s;
+    EXPECT_TRUE(r.moment_level_dropped) << s;
     EXPECT_TRUE(r.tau.allFinite());
     // Not wanted, so not dropped: a free moment, or double support.
     rig.ctrl->setFootMomentPolicy({false, 0.0});
-    EXPECT_FALSE(rig.ctrl->compute(rig.holdReference(s)).moment_level_dropped) << int(s);
+    EXPECT_FALSE(rig.ctrl->compute(rig.holdReference(s)).moment_level_dropped) << s;
   }
   rig.ctrl->setFootMomentPolicy({true, 0.0});
-  EXPECT_FALSE(rig.ctrl->compute(rig.holdReference(Support::Double)).moment_level_dropped);
+  EXPECT_FALSE(rig.ctrl->compute(rig.holdReference("Double")).moment_level_dropped);
 }
 
 TEST(ControllerGuards, ConstructorRefusesANominalAngleInsideItsRangeMargin) {
@@ -193,7 +185,7 @@ TEST(ControllerGuards, ConstructorRefusesANominalAngleInsideItsRangeMargin) {
   Eigen::VectorXd q = rig.q_nom;
   q[elbow] = 0.1;
   try {
-    wbc::WholeBodyController c(*rig.view, rig.ids, q, rig.torque_limit, rig.range_margin, wbc::Gains{});
+    rig.controllerWith(q, rig.range_margin);
     FAIL() << "accepted a nominal angle inside the range margin";
   } catch (const std::logic_error& e) {
     // An internal invariant (the model's own pose), not bad input.
@@ -207,12 +199,10 @@ TEST(ControllerGuards, ConstructorRefusesANominalAngleInsideItsRangeMargin) {
   // Shoulder adduction range −150…30°: 0.4 rad is inside the upper margin (above 0.274 rad).
   q = rig.q_nom;
   q[shoulder_add] = 0.4;
-  EXPECT_THROW(wbc::WholeBodyController(*rig.view, rig.ids, q, rig.torque_limit, rig.range_margin, wbc::Gains{}),
-               std::logic_error);
+  EXPECT_THROW(rig.controllerWith(q, rig.range_margin), std::logic_error);
   // Without a margin the same nominal angles are allowed.
   q[elbow] = 0.1;
-  EXPECT_NO_THROW(wbc::WholeBodyController(*rig.view, rig.ids, q, rig.torque_limit,
-                                           Eigen::VectorXd::Zero(rig.q_nom.size()), wbc::Gains{}));
+  EXPECT_NO_THROW(rig.controllerWith(q, Eigen::VectorXd::Zero(rig.q_nom.size())));
 }
 
 TEST(ControllerGuards, InRangeMarginFlagsTheJointsInsideTheirMargin) {
@@ -220,7 +210,7 @@ TEST(ControllerGuards, InRangeMarginFlagsTheJointsInsideTheirMargin) {
   const int k = static_cast<int>(rig.q_nom.size());
   const int elbow = rig.actuated("elbow_r");
   mjData* d = rig.f.data.get();
-  for (Support s : {Support::Double, Support::Left}) {
+  for (const std::string& s : {"Double", "Left", "HeelFlat", "ToeRight"}) {
     // At the nominal pose no joint is inside its margin.
     rig.view->update(d->qpos, d->qvel);
     const wbc::ControlResult& at_nominal = rig.ctrl->compute(rig.holdReference(s));

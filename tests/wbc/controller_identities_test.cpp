@@ -1,9 +1,11 @@
-// Identities 3-6 of controller-math.md §5, in double and single support, on the full human.
+// Identities 3-6 of controller-math.md §5 for every contact type (flat sole, heel or toe line,
+// point) alone and in mixed pairs, on the full human.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 
+#include "../support/contact_sets.hpp"
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
 #include "robot/robot_view.hpp"
@@ -13,22 +15,17 @@ namespace armswing {
 namespace {
 
 using test::HumanFixture;
-using wbc::Support;
 
 // A controller over the fixture's state with generous torque limits (no clipping).
 struct ControllerRig {
   HumanFixture f;
   robot::RobotView view{f.model.get()};
-  wbc::FrameIds ids;
+  experiment::WalkFrames frames = experiment::walkFrames(f.model.get());
   std::unique_ptr<wbc::WholeBodyController> ctrl;
   wbc::TaskReference ref;
 
-  ControllerRig() {
+  explicit ControllerRig(const std::string& set_name) {
     const mjModel* m = f.model.get();
-    namespace names = model::names;
-    ids = {{mj_name2id(m, mjOBJ_SITE, names::kSoleSiteL), mj_name2id(m, mjOBJ_SITE, names::kSoleSiteR)},
-           mj_name2id(m, mjOBJ_BODY, names::kPelvis), mj_name2id(m, mjOBJ_BODY, names::kTorso),
-           mj_name2id(m, mjOBJ_BODY, names::kHead)};
     view.update(f.data->qpos, f.data->qvel);
     Eigen::VectorXd q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, m->nu);
     q_nom.array() += 0.1;  // posture pulls somewhere, so its torque is not zero
@@ -38,24 +35,28 @@ struct ControllerRig {
       const int j = m->actuator_trnid[2 * i];
       if (m->jnt_limited[j]) q_nom[i] = std::clamp(q_nom[i], m->jnt_range[2 * j] + margin, m->jnt_range[2 * j + 1] - margin);
     }
-    ctrl = std::make_unique<wbc::WholeBodyController>(view, ids, q_nom, Eigen::VectorXd::Constant(m->nu, 1e9),
-                                                      Eigen::VectorXd::Constant(m->nu, margin), wbc::Gains{});
+    ctrl = test::makePaperController(view, frames, q_nom, Eigen::VectorXd::Constant(m->nu, 1e9),
+                                     Eigen::VectorXd::Constant(m->nu, margin));
     // References a little away from the current state, with feed-forward terms.
-    ref.p_W_com = view.p_W_com().head<2>() + Eigen::Vector2d(0.01, -0.02);
-    ref.v_W_com = {0.1, 0.05};
-    ref.a_W_com = {0.3, -0.2};
-    ref.z_W_pelvis = view.p_W_body(ids.pelvis).z() - 0.01;
-    ref.R_W_pelvis = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    ref.R_W_torso = Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    ref.R_W_head = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    ref.p_W_swing = view.p_W_site(ids.sole_site[1]) + Eigen::Vector3d(0.02, 0.0, 0.03);
-    ref.v_W_swing = {0.3, 0.0, 0.1};
-    ref.a_W_swing = {1.0, 0.0, -0.5};
+    using namespace experiment;
+    ref = test::holdReference(*ctrl, view, frames, test::contactSetNamed(frames, set_name), 0.03);
+    ref.targets[kTaskCom].x += Eigen::Vector2d(0.01, -0.02);
+    ref.targets[kTaskCom].v = Eigen::Vector2d(0.1, 0.05);
+    ref.targets[kTaskCom].a = Eigen::Vector2d(0.3, -0.2);
+    ref.targets[kTaskPelvisZ].x[0] -= 0.01;
+    ref.targets[kTaskPelvisOri].R = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    ref.targets[kTaskChestOri].R = Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    ref.targets[kTaskHeadOri].R = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    for (int task : {kTaskSwingPosL, kTaskSwingPosR}) {
+      ref.targets[task].x += Eigen::Vector3d(0.02, 0.0, 0.0);
+      ref.targets[task].v = Eigen::Vector3d(0.3, 0.0, 0.1);
+      ref.targets[task].a = Eigen::Vector3d(1.0, 0.0, -0.5);
+    }
   }
 
   // q̈ and λ from the KKT system [A −J_cᵀ; J_c 0][q̈; λ] = [Sᵀτ − b − g; −J̇_c q̇], solved densely.
-  void solveKkt(Support s, const Eigen::VectorXd& tau, Eigen::VectorXd& qdd, Eigen::VectorXd& lambda) const {
-    const wbc::ContactSpace& cs = ctrl->contactSpace(s);
+  void solveKkt(const Eigen::VectorXd& tau, Eigen::VectorXd& qdd, Eigen::VectorXd& lambda) const {
+    const wbc::ContactSpace& cs = ctrl->contactSpace(ref.contacts);
     const int n = view.nv(), k = view.nu(), c = cs.rows();
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + c, n + c);
     K.topLeftCorner(n, n) = view.A();
@@ -71,94 +72,124 @@ struct ControllerRig {
   }
 
   // Task accelerations ẍ = J q̈ + J̇ q̇ for torque τ, via the KKT solve.
-  Eigen::VectorXd taskAcceleration(Support s, const Eigen::VectorXd& tau) const {
+  Eigen::VectorXd taskAcceleration(const Eigen::VectorXd& tau) const {
     Eigen::VectorXd qdd, lambda;
-    solveKkt(s, tau, qdd, lambda);
-    return ctrl->taskJacobian(s) * qdd + ctrl->taskBiasAcceleration(s);
+    solveKkt(tau, qdd, lambda);
+    return ctrl->taskJacobian(ref.contacts) * qdd + ctrl->taskBiasAcceleration(ref.contacts);
   }
 };
 
-class Identities : public ::testing::TestWithParam<Support> {};
+// Test names of the contact sets.
+std::string setName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
+class Identities : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Identities, ContactDynamicsEqualKktSolve) {
-  ControllerRig rig;
-  const Support s = GetParam();
-  rig.ref.support = s;
-  rig.ctrl->compute(rig.ref);
-  const wbc::ContactSpace& cs = rig.ctrl->contactSpace(s);
+  ControllerRig rig(GetParam());
+  ASSERT_EQ(rig.ctrl->compute(rig.ref).status, wbc::ControlStatus::Ok);
+  const wbc::ContactSpace& cs = rig.ctrl->contactSpace(rig.ref.contacts);
   const Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(rig.view.nu(), -20, 30);
   Eigen::VectorXd qdd_kkt, lambda_kkt, qdd;
-  rig.solveKkt(s, tau, qdd_kkt, lambda_kkt);
-  rig.ctrl->predictAcceleration(s, tau, qdd);
+  rig.solveKkt(tau, qdd_kkt, lambda_kkt);
+  rig.ctrl->predictAcceleration(rig.ref.contacts, tau, qdd);
   const Eigen::VectorXd lambda = cs.lambdaDrift() - cs.JbarcT().rightCols(rig.view.nu()) * tau;
+  Eigen::VectorXd lambda_op(cs.rows());
+  cs.wrench(tau, lambda_op);
   EXPECT_LT((qdd - qdd_kkt).norm(), 1e-9 * (1 + qdd_kkt.norm()));
   EXPECT_LT((lambda - lambda_kkt).norm(), 1e-9 * (1 + lambda_kkt.norm()));
+  EXPECT_LT((lambda_op - lambda_kkt).norm(), 1e-9 * (1 + lambda_kkt.norm()));
+  // Contact consistency: the contacts do not accelerate.
   EXPECT_LT((cs.Jc() * qdd + cs.JcDotQdot()).norm(), 1e-9);
-  EXPECT_EQ(cs.phiRank(), s == Support::Double ? rig.view.nu() - 6 : rig.view.nu());
+  // Φ has rank k − d, d = c − rank J_c,base: the constraints left on the actuated joints.
+  const int base_rank = static_cast<int>(Eigen::FullPivLU<Eigen::MatrixXd>(cs.Jc().leftCols(6)).rank());
+  EXPECT_EQ(cs.phiRank(), rig.view.nu() - (cs.rows() - base_rank));
+  EXPECT_EQ(cs.fastPath(), cs.contacts()[0].type == wbc::ContactType::Sole6);
+}
+
+TEST_P(Identities, InternalWrenchesChangeNoAcceleration) {
+  ControllerRig rig(GetParam());
+  ASSERT_EQ(rig.ctrl->compute(rig.ref).status, wbc::ControlStatus::Ok);
+  const wbc::ContactSpace& cs = rig.ctrl->contactSpace(rig.ref.contacts);
+  const Eigen::MatrixXd Z = cs.internalWrenches();
+  // They balance on the base, and a torque J_c,actᵀ Z y moves λ by −Z y and leaves q̈.
+  EXPECT_LT((cs.Jc().leftCols(6).transpose() * Z).norm(), 1e-9 * (1 + Z.norm()));
+  const Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(rig.view.nu(), -20, 30);
+  Eigen::VectorXd qdd, lambda, qdd2, lambda2;
+  rig.solveKkt(tau, qdd, lambda);
+  const Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(Z.cols(), 10, -5);
+  rig.solveKkt(tau + cs.Jc().rightCols(rig.view.nu()).transpose() * Z * y, qdd2, lambda2);
+  EXPECT_LT((qdd2 - qdd).norm(), 1e-9 * (1 + qdd.norm()));
+  EXPECT_LT((lambda2 - (lambda - Z * y)).norm(), 1e-9 * (1 + lambda.norm()));
 }
 
 TEST_P(Identities, TaskTorqueRealizesCommandedAcceleration) {
-  ControllerRig rig;
-  const Support s = GetParam();
-  rig.ref.support = s;
+  ControllerRig rig(GetParam());
   const wbc::ControlResult& res = rig.ctrl->compute(rig.ref);
   ASSERT_EQ(res.status, wbc::ControlStatus::Ok);
-  const Eigen::VectorXd xdd = rig.taskAcceleration(s, res.tau);
-  const Eigen::VectorXd& xdd_ref = rig.ctrl->taskAccelerationRef(s);
-  EXPECT_EQ(xdd.size(), wbc::WholeBodyController::taskRows(s));
+  const Eigen::VectorXd xdd = rig.taskAcceleration(res.tau);
+  const Eigen::VectorXd& xdd_ref = rig.ctrl->taskAccelerationRef(rig.ref.contacts);
+  EXPECT_EQ(xdd.size(), rig.ctrl->taskRows(rig.ref.contacts));
   EXPECT_LT((xdd - xdd_ref).norm(), 1e-7 * (1 + xdd_ref.norm())) << (xdd - xdd_ref).transpose();
 }
 
 TEST_P(Identities, NullSpaceTorqueLeavesTasksUnchanged) {
-  ControllerRig rig;
-  const Support s = GetParam();
-  rig.ref.support = s;
+  ControllerRig rig(GetParam());
   const wbc::ControlResult& res = rig.ctrl->compute(rig.ref);
   const Eigen::VectorXd tau = res.tau;
-  const Eigen::VectorXd xdd = rig.taskAcceleration(s, tau);
+  const Eigen::VectorXd xdd = rig.taskAcceleration(tau);
   std::srand(7);
   for (int trial = 0; trial < 3; ++trial) {
     const Eigen::VectorXd tau0 = 50.0 * Eigen::VectorXd::Random(rig.view.nu());
-    const Eigen::VectorXd xdd2 = rig.taskAcceleration(s, tau + rig.ctrl->taskNullSpaceT(s) * tau0);
+    const Eigen::VectorXd xdd2 = rig.taskAcceleration(tau + rig.ctrl->taskNullSpaceT(rig.ref.contacts) * tau0);
     EXPECT_LT((xdd2 - xdd).norm(), 1e-7 * (1 + xdd.norm()));
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Supports, Identities, ::testing::Values(Support::Double, Support::Left, Support::Right),
-                         [](const auto& info) {
-                           return std::string(info.param == Support::Double ? "Double"
-                                              : info.param == Support::Left ? "Left"
-                                                                            : "Right");
-                         });
+INSTANTIATE_TEST_SUITE_P(ContactSets, Identities, ::testing::ValuesIn(test::kAllContactSets), setName);
 
-class MomentIdentities : public ::testing::TestWithParam<Support> {};
+class MomentIdentities : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MomentIdentities, ConstraintHoldsMomentAndKeepsTasks) {
-  ControllerRig rig;
-  const Support s = GetParam();
-  rig.ref.support = s;
+  ControllerRig rig(GetParam());
   const Eigen::VectorXd xdd_free = [&] {
     rig.ctrl->setFootMomentPolicy({false, 0.0});
-    return rig.taskAcceleration(s, rig.ctrl->compute(rig.ref).tau);
+    return rig.taskAcceleration(rig.ctrl->compute(rig.ref).tau);
   }();
+  // m_z = w·λ about the stance contact's site (W z).
+  const wbc::ContactSpace& cs = rig.ctrl->contactSpace(rig.ref.contacts);
+  Eigen::VectorXd w(cs.rows());
+  wbc::momentZWeights(rig.view, cs.contacts()[0], w);
+  const bool point = cs.contacts()[0].type == wbc::ContactType::Point3;
+  EXPECT_EQ(w.isZero(), point);
   for (double limit : {0.0, 2.0}) {
     rig.ctrl->setFootMomentPolicy({true, limit});
     const wbc::ControlResult& res = rig.ctrl->compute(rig.ref);
+    ASSERT_EQ(res.status, wbc::ControlStatus::Ok);
     Eigen::VectorXd qdd, lambda;
-    rig.solveKkt(s, res.tau, qdd, lambda);
-    // The stance foot's world-z moment is row 5 of its wrench.
-    EXPECT_LE(std::abs(lambda[5]), limit + 1e-7) << "limit " << limit << " m_z,task " << res.m_z_task;
-    EXPECT_NEAR(lambda[5], res.m_z_pred, 1e-7);
-    const Eigen::VectorXd xdd = rig.ctrl->taskJacobian(s) * qdd + rig.ctrl->taskBiasAcceleration(s);
+    rig.solveKkt(res.tau, qdd, lambda);
+    EXPECT_LE(std::abs(w.dot(lambda)), limit + 1e-7) << "limit " << limit << " m_z,task " << res.m_z_task;
+    EXPECT_NEAR(w.dot(lambda), res.m_z_pred, 1e-7);
+    const Eigen::VectorXd xdd = rig.ctrl->taskJacobian(rig.ref.contacts) * qdd +
+                                rig.ctrl->taskBiasAcceleration(rig.ref.contacts);
     EXPECT_LT((xdd - xdd_free).norm(), 1e-7 * (1 + xdd.norm()));
+    // The reported wrench of the stance foot, moved to its contact site, has that moment.
+    const int foot = rig.ref.contacts[0].type == wbc::ContactType::None ? 1 : 0;
+    const Eigen::Vector3d arm = rig.view.p_W_site(rig.frames.sole_site[foot]) - rig.view.p_W_site(cs.contacts()[0].site);
+    const Eigen::Matrix<double, 6, 1>& wr = res.wrench_pred[foot];
+    EXPECT_NEAR(wr[5] + arm.cross(wr.head<3>()).z(), res.m_z_pred, 1e-7);
   }
-  // The free moment is far from zero in this state, so the test above is not vacuous.
+  // The free moment is far from zero in this state (a point contact carries none), so the test
+  // above is not vacuous.
   rig.ctrl->setFootMomentPolicy({false, 0.0});
-  EXPECT_GT(std::abs(rig.ctrl->compute(rig.ref).m_z_pred), 2.5);
+  const double m_z_free = rig.ctrl->compute(rig.ref).m_z_pred;
+  if (point) {
+    EXPECT_EQ(m_z_free, 0.0);
+  } else {
+    EXPECT_GT(std::abs(m_z_free), 2.5);
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(SingleSupport, MomentIdentities, ::testing::Values(Support::Left, Support::Right),
-                         [](const auto& info) { return std::string(info.param == Support::Left ? "Left" : "Right"); });
+INSTANTIATE_TEST_SUITE_P(SingleContact, MomentIdentities, ::testing::ValuesIn(test::kSingleContactSets), setName);
 
 }  // namespace
 }  // namespace armswing

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <string>
 
+#include "../support/contact_sets.hpp"
 #include "../support/human_fixture.hpp"
 #include "model/human_model.hpp"
 #include "robot/robot_view.hpp"
@@ -17,7 +18,6 @@ namespace armswing {
 namespace {
 
 using wbc::ControlStatus;
-using wbc::Support;
 
 // One tick's result, with the motor limits (k, N·m) the controller was given.
 struct Tick {
@@ -28,10 +28,9 @@ struct Tick {
 // Status and torque of one tick with both legs straightened to knee angle `knee_rad` (hips
 // and ankles at zero flexion), in support `s`. The controller is set up as a walk sets it up:
 // the model's motor limits, arms at their nominal angles, range keeping on the arms only.
-Tick tickWithKnees(double knee_rad, Support s) {
+Tick tickWithKnees(double knee_rad, const std::string& s) {
   test::HumanFixture f(3, 0.0, 0.1);
   const mjModel* m = f.model.get();
-  namespace names = model::names;
   Eigen::VectorXd torque_limit(m->nu), range_margin(m->nu);
   for (int i = 0; i < m->nu; ++i) {
     const model::JointSpec& joint = f.human.joints[i];
@@ -50,31 +49,30 @@ Tick tickWithKnees(double knee_rad, Support s) {
   mj_forward(m, f.data.get());
   robot::RobotView view(m);
   view.update(f.data->qpos, f.data->qvel);
-  const wbc::FrameIds ids{{mj_name2id(m, mjOBJ_SITE, names::kSoleSiteL), mj_name2id(m, mjOBJ_SITE, names::kSoleSiteR)},
-                          mj_name2id(m, mjOBJ_BODY, names::kPelvis), mj_name2id(m, mjOBJ_BODY, names::kTorso),
-                          mj_name2id(m, mjOBJ_BODY, names::kHead)};
+  const experiment::WalkFrames frames = experiment::walkFrames(m);
   const Eigen::VectorXd q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, m->nu);
-  wbc::WholeBodyController ctrl(view, ids, q_nom, torque_limit, range_margin, wbc::Gains{});
-  ctrl.setFootMomentPolicy({true, 0.0});
-  wbc::TaskReference ref;
-  ref.support = s;
-  ref.p_W_com = view.p_W_com().head<2>() + Eigen::Vector2d(0.01, 0.0);
-  ref.z_W_pelvis = view.p_W_body(ids.pelvis).z() + 0.02;  // asks for more height than the legs have
-  ref.R_W_pelvis = ref.R_W_torso = ref.R_W_head = Eigen::Matrix3d::Identity();
-  ref.p_W_swing = view.p_W_site(ids.sole_site[s == Support::Left ? 1 : 0]) + Eigen::Vector3d(0.0, 0.0, 0.02);
-  return {ctrl.compute(ref), torque_limit};
+  const auto ctrl = test::makePaperController(view, frames, q_nom, torque_limit, range_margin);
+  ctrl->setFootMomentPolicy({true, 0.0});
+  wbc::TaskReference ref = test::holdReference(*ctrl, view, frames, test::contactSetNamed(frames, s), 0.02);
+  using namespace experiment;
+  ref.targets[kTaskCom].x += Eigen::Vector2d(0.01, 0.0);
+  ref.targets[kTaskPelvisZ].x[0] += 0.02;  // asks for more height than the legs have
+  for (int task : {kTaskPelvisOri, kTaskChestOri, kTaskHeadOri, kTaskSwingOriL, kTaskSwingOriR}) {
+    ref.targets[task].R.setIdentity();
+  }
+  return {ctrl->compute(ref), torque_limit};
 }
 
 TEST(NearSingular, StraighteningKneesGivesFiniteTorquesOrAStatus) {
-  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+  for (const std::string& s : test::kPaperContactSets) {
     // Bent knees: a regular tick.
     const Tick bent = tickWithKnees(0.3, s);
     EXPECT_EQ(bent.result.status, ControlStatus::Ok);
     EXPECT_TRUE(bent.result.tau.allFinite());
-    EXPECT_GE(bent.result.task_pivot_ratio, wbc::WholeBodyController::taskPivotTolerance()) << "support " << int(s);
+    EXPECT_GE(bent.result.task_pivot_ratio, wbc::WholeBodyController::taskPivotTolerance()) << "support " << s;
     for (double knee : {0.1, 1e-2, 1e-4, 0.0}) {
       const wbc::ControlResult& r = tickWithKnees(knee, s).result;
-      EXPECT_NE(r.status, ControlStatus::NonFinite) << "knee " << knee << " support " << int(s);
+      EXPECT_NE(r.status, ControlStatus::NonFinite) << "knee " << knee << " support " << s;
       if (r.status == ControlStatus::Ok) {
         EXPECT_TRUE(r.tau.allFinite()) << "knee " << knee;
       }
@@ -83,11 +81,11 @@ TEST(NearSingular, StraighteningKneesGivesFiniteTorquesOrAStatus) {
 }
 
 TEST(NearSingular, StraightKneesGiveASingularStatusOrTorquesWithinTheMotorLimits) {
-  for (Support s : {Support::Double, Support::Left, Support::Right}) {
+  for (const std::string& s : test::kPaperContactSets) {
     for (double knee : {0.0, 1e-4}) {
       const Tick t = tickWithKnees(knee, s);
       const wbc::ControlResult& r = t.result;
-      SCOPED_TRACE("support " + std::to_string(int(s)) + " knee " + std::to_string(knee) + " task pivot ratio " +
+      SCOPED_TRACE("support " + s + " knee " + std::to_string(knee) + " task pivot ratio " +
                    std::to_string(r.task_pivot_ratio));
       const bool singular = r.status == ControlStatus::SingularContact || r.status == ControlStatus::SingularTask;
       if (singular) continue;

@@ -1,11 +1,14 @@
-// The control tick (robot view update + controller, every support mode and foot-moment policy)
-// allocates nothing: a counting global operator new watches it.
+// The control tick (robot view update + controller, every support mode and foot-moment policy,
+// and every contact type alone and in mixed pairs) allocates nothing: a counting global
+// operator new watches it.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
+#include "../support/contact_sets.hpp"
+#include "../support/human_fixture.hpp"
 #include "experiment/config.hpp"
 #include "experiment/walk_session.hpp"
 
@@ -41,10 +44,33 @@ TEST(TickAllocation, ControlTickAllocatesNothing) {
       const long after = g_allocations.load();
       ASSERT_EQ(res.status, wbc::ControlStatus::Ok);
       EXPECT_EQ(after - before, 0) << mode << " t " << session.record().time;
-      ++ticks_by_support[static_cast<int>(session.reference().support)];
+      ++ticks_by_support[session.record().contacts.stanceFoot() + 1];
     }
-    // Double support and both single supports were covered.
+    // Double support and both single supports were covered (index: stance foot + 1).
     for (int s = 0; s < 3; ++s) EXPECT_GT(ticks_by_support[s], 10) << mode << " support " << s;
+  }
+}
+
+TEST(TickAllocation, EveryContactSetTickAllocatesNothing) {
+  test::HumanFixture f;
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  const experiment::WalkFrames frames = experiment::walkFrames(m);
+  const Eigen::VectorXd q_nom = Eigen::Map<const Eigen::VectorXd>(f.data->qpos + 7, m->nu);
+  const auto ctrl = test::makePaperController(view, frames, q_nom, Eigen::VectorXd::Constant(m->nu, 1e9),
+                                              Eigen::VectorXd::Zero(m->nu));
+  for (const std::string& name : test::kAllContactSets) {
+    for (bool limited : {false, true}) {
+      ctrl->setFootMomentPolicy({limited, 0.0});
+      view.update(f.data->qpos, f.data->qvel);
+      const wbc::TaskReference ref = test::holdReference(*ctrl, view, frames, test::contactSetNamed(frames, name));
+      ASSERT_EQ(ctrl->compute(ref).status, wbc::ControlStatus::Ok) << name;  // first use: warm
+      const long before = g_allocations.load();
+      view.update(f.data->qpos, f.data->qvel);
+      const wbc::ControlResult& res = ctrl->compute(ref);
+      EXPECT_EQ(g_allocations.load() - before, 0) << name << (limited ? " zero moment" : " free moment");
+      EXPECT_EQ(res.status, wbc::ControlStatus::Ok) << name;
+    }
   }
 }
 
