@@ -1,10 +1,12 @@
 // The control tick (state in, torques out: robot view update + all priority levels) on the
-// default human, in double and single support, beside one mj_step of the same model, and the
-// real-time factor of a whole walk. Run: build/armswing_bench
+// default human, in double and single support, with flat soles and with heel or toe line
+// contacts (the general contact path and a mixed pair), beside one mj_step of the same model,
+// and the real-time factor of a whole walk. Run: build/armswing_bench
 #include <benchmark/benchmark.h>
 
 #include "experiment/config.hpp"
 #include "experiment/walk_session.hpp"
+#include "experiment/walk_tasks.hpp"
 
 namespace {
 
@@ -25,19 +27,37 @@ std::unique_ptr<WalkSession> sessionAt(double t, const char* foot_moment = "free
   return s;
 }
 
-void controlTick(benchmark::State& state, double t, const char* foot_moment) {
+// Which contacts the benchmarked tick uses: the walk's own (flat soles), or, on the same state,
+// the stance feet on heel or toe edges (Line5, the contact kinds of heel-to-toe walking).
+enum class Feet { AsWalked, StanceToeLine, HeelLineAndFlat };
+
+void controlTick(benchmark::State& state, double t, const char* foot_moment, Feet feet = Feet::AsWalked) {
   auto s = sessionAt(t, foot_moment);
   const mjData* d = s->world().data();
   auto& robot = const_cast<armswing::robot::RobotView&>(s->robot());
+  armswing::wbc::TaskReference ref = s->reference();
+  const armswing::experiment::WalkFrames frames = armswing::experiment::walkFrames(s->world().model());
+  using armswing::wbc::ContactType;
+  for (int foot = 0; foot < 2; ++foot) {
+    if (ref.contacts[foot].type == ContactType::None) continue;
+    if (feet == Feet::StanceToeLine) ref.contacts[foot] = {ContactType::Line5, frames.toe_site[foot]};
+    if (feet == Feet::HeelLineAndFlat && foot == 0) ref.contacts[foot] = {ContactType::Line5, frames.heel_site[foot]};
+  }
   for (auto _ : state) {
     robot.update(d->qpos, d->qvel);
-    benchmark::DoNotOptimize(s->controller().compute(s->reference()).tau.data());
+    benchmark::DoNotOptimize(s->controller().compute(ref).tau.data());
   }
 }
 
 void BM_ControlTick_DoubleSupport(benchmark::State& state) { controlTick(state, 2.4, "free"); }
 void BM_ControlTick_SingleSupport(benchmark::State& state) { controlTick(state, 3.4, "free"); }
 void BM_ControlTick_SingleSupportZeroMoment(benchmark::State& state) { controlTick(state, 3.4, "zero"); }
+void BM_ControlTick_ToeLineSingleSupportZeroMoment(benchmark::State& state) {
+  controlTick(state, 3.4, "zero", Feet::StanceToeLine);
+}
+void BM_ControlTick_HeelLineAndFlatDoubleSupport(benchmark::State& state) {
+  controlTick(state, 2.4, "free", Feet::HeelLineAndFlat);
+}
 
 void BM_MjStep(benchmark::State& state) {
   auto s = sessionAt(3.4);
@@ -71,6 +91,8 @@ void BM_DynamicWalkRealTimeFactor(benchmark::State& state) {
 BENCHMARK(BM_ControlTick_DoubleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlTick_SingleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlTick_SingleSupportZeroMoment)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlTick_ToeLineSingleSupportZeroMoment)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlTick_HeelLineAndFlatDoubleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MjStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DynamicWalkRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(2);
 

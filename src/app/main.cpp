@@ -248,6 +248,82 @@ int cmdSweep(const std::string& config_path, const std::vector<std::string>& set
   return 0;
 }
 
+// Every option of every subcommand, and the subcommands themselves once defined.
+struct CommandLine {
+  std::string config_path, out_dir = "runs/walk", model_out = "human.xml";
+  std::vector<std::string> sets;
+  bool force = false;
+  std::string reproduce_out = "runs/reproduce", config_dir = ARMSWING_CONFIG_DIR;
+  int jobs = 0;
+  bool no_report = false;
+  std::string report_dir;
+  bool report_no_video = false;
+  std::string sweep_out = "runs/sweep", vary;
+  std::string columns_format = "markdown";
+  CLI::App *walk = nullptr, *model = nullptr, *reproduce = nullptr, *report = nullptr, *sweep = nullptr,
+           *view = nullptr, *columns = nullptr;
+};
+
+// Defines walk, model, reproduce and report.
+void addRunCommands(CLI::App& app, CommandLine& c, const std::string& keys_help) {
+  c.walk = app.add_subcommand("walk", "Simulate one walk and write a run directory");
+  c.walk->add_option("--config", c.config_path, "YAML config file (e.g. configs/static.yaml)")->check(CLI::ExistingFile);
+  c.walk->add_option("--set", c.sets, "Override a config key: key=value (repeatable)");
+  c.walk->add_option("--out", c.out_dir, "Run directory to write (timeseries.csv, summary.json, config.yaml)")
+      ->capture_default_str();
+  c.walk->add_flag("--force", c.force,
+                   "Walk a plan whose dry-run centre of pressure leaves the feet (without it such a plan is not walked: "
+                   "exit 1, status 'infeasible')");
+  c.walk->footer(keys_help);
+
+  c.model = app.add_subcommand("model", "Write the human model as MJCF (loads in mujoco-simulate)");
+  c.model->add_option("--set", c.sets, "Override a body key: body.height=1.8, body.mass=80, body.sex=female");
+  c.model->add_option("--out", c.model_out, "MJCF file to write")->capture_default_str();
+
+  c.reproduce = app.add_subcommand("reproduce", "The paper's four walks (static, dynamic × foot moment free, zero) "
+                                                "and its claims: comparison.json. Exits 1 if any claim fails or any "
+                                                "walk does not finish");
+  c.reproduce->add_option("--out", c.reproduce_out, "Output directory")->capture_default_str();
+  c.reproduce->add_option("--configs", c.config_dir, "Folder holding static.yaml and dynamic.yaml")->capture_default_str();
+  c.reproduce->add_option("--jobs", c.jobs, "Walks at once (default: the machine's cores)");
+  c.reproduce->add_flag("--no-report", c.no_report, "Skip the report page (figures, snapshots, videos)");
+
+  c.report = app.add_subcommand("report", "One HTML page for a reproduce run directory: figures, snapshots, "
+                                          "videos, the comparison and the configs (DIR/report.html)");
+  c.report->add_option("DIR", c.report_dir, "A directory written by `armswing reproduce`")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  c.report->add_flag("--no-video", c.report_no_video, "Leave the videos out (faster)");
+}
+
+// Defines sweep, view and columns.
+void addStudyCommands(CLI::App& app, CommandLine& c, const std::string& keys_help) {
+  c.sweep = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value. A point "
+                                        "that falls, fails or is infeasible is data: it is marked in the table (its "
+                                        "status and reason; empty measures where it had no steady state) and the "
+                                        "sweep still exits 0");
+  c.sweep->add_option("--config", c.config_path, "YAML config file")->check(CLI::ExistingFile);
+  c.sweep->add_option("--vary", c.vary, "key=v1,v2,... e.g. control.foot_moment_limit=0,2,5,10")->required();
+  c.sweep->add_option("--set", c.sets, "Override a config key for every point: key=value (repeatable)");
+  c.sweep->add_option("--out", c.sweep_out, "Output directory")->capture_default_str();
+  c.sweep->add_option("--jobs", c.jobs, "Walks at once (default: the machine's cores)");
+  c.sweep->footer(keys_help);
+
+  c.view = app.add_subcommand("view", "Walk live in a window, in real time: keys switch the foot moment "
+                                      "free/zero mid-walk, pause, slow down, reset (runs armswing_view; "
+                                      "`armswing view --help` lists its options and keys)");
+  // Every argument after `view` is armswing_view's, --help included.
+  c.view->prefix_command();
+  c.view->allow_extras();
+  c.view->set_help_flag();
+
+  c.columns = app.add_subcommand("columns", "List the columns of a walk's timeseries.csv: name, unit and meaning "
+                                            "(the table the CSV writer, the README and plots.py share)");
+  c.columns->add_option("--format", c.columns_format, "markdown (a table) or names (one per line)")
+      ->check(CLI::IsMember({"markdown", "names"}))
+      ->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -261,81 +337,21 @@ int main(int argc, char** argv) {
              std::to_string(kExitBadInput) + " bad input (command line or config), " +
              std::to_string(kExitInternalError) + " internal error (a bug, not your input: please report it), " +
              std::to_string(kExitInterrupted) + " interrupted.");
-
   const std::string keys_help = "\nConfig keys (YAML nested maps, or --set key=value):\n" + experiment::configKeysHelp();
-
-  std::string config_path, out_dir = "runs/walk", model_out = "human.xml";
-  std::vector<std::string> sets;
-  CLI::App* walk = app.add_subcommand("walk", "Simulate one walk and write a run directory");
-  walk->add_option("--config", config_path, "YAML config file (e.g. configs/static.yaml)")->check(CLI::ExistingFile);
-  walk->add_option("--set", sets, "Override a config key: key=value (repeatable)");
-  walk->add_option("--out", out_dir, "Run directory to write (timeseries.csv, summary.json, config.yaml)")
-      ->capture_default_str();
-  bool force = false;
-  walk->add_flag("--force", force,
-                 "Walk a plan whose dry-run centre of pressure leaves the feet (without it such a plan is not walked: "
-                 "exit 1, status 'infeasible')");
-  walk->footer(keys_help);
-
-  CLI::App* mdl = app.add_subcommand("model", "Write the human model as MJCF (loads in mujoco-simulate)");
-  mdl->add_option("--set", sets, "Override a body key: body.height=1.8, body.mass=80, body.sex=female");
-  mdl->add_option("--out", model_out, "MJCF file to write")->capture_default_str();
-
-  std::string reproduce_out = "runs/reproduce", config_dir = ARMSWING_CONFIG_DIR;
-  int jobs = 0;
-  CLI::App* rep = app.add_subcommand("reproduce", "The paper's four walks (static, dynamic × foot moment free, zero) "
-                                                  "and its claims: comparison.json. Exits 1 if any claim fails or any "
-                                                  "walk does not finish");
-  rep->add_option("--out", reproduce_out, "Output directory")->capture_default_str();
-  rep->add_option("--configs", config_dir, "Folder holding static.yaml and dynamic.yaml")->capture_default_str();
-  rep->add_option("--jobs", jobs, "Walks at once (default: the machine's cores)");
-  bool no_report = false;
-  rep->add_flag("--no-report", no_report, "Skip the report page (figures, snapshots, videos)");
-
-  std::string report_dir;
-  bool report_no_video = false;
-  CLI::App* rpt = app.add_subcommand("report", "One HTML page for a reproduce run directory: figures, snapshots, "
-                                               "videos, the comparison and the configs (DIR/report.html)");
-  rpt->add_option("DIR", report_dir, "A directory written by `armswing reproduce`")->required()->check(CLI::ExistingDirectory);
-  rpt->add_flag("--no-video", report_no_video, "Leave the videos out (faster)");
-
-  std::string sweep_out = "runs/sweep", vary;
-  CLI::App* swp = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value. A point "
-                                              "that falls, fails or is infeasible is data: it is marked in the table (its "
-                                              "status and reason; empty measures where it had no steady state) and the "
-                                              "sweep still exits 0");
-  swp->add_option("--config", config_path, "YAML config file")->check(CLI::ExistingFile);
-  swp->add_option("--vary", vary, "key=v1,v2,... e.g. control.foot_moment_limit=0,2,5,10")->required();
-  swp->add_option("--set", sets, "Override a config key for every point: key=value (repeatable)");
-  swp->add_option("--out", sweep_out, "Output directory")->capture_default_str();
-  swp->add_option("--jobs", jobs, "Walks at once (default: the machine's cores)");
-  swp->footer(keys_help);
-
-  CLI::App* view = app.add_subcommand("view", "Walk live in a window, in real time: keys switch the foot moment "
-                                             "free/zero mid-walk, pause, slow down, reset (runs armswing_view; "
-                                             "`armswing view --help` lists its options and keys)");
-  // Every argument after `view` is armswing_view's, --help included.
-  view->prefix_command();
-  view->allow_extras();
-  view->set_help_flag();
-
-  std::string columns_format = "markdown";
-  CLI::App* cols = app.add_subcommand("columns", "List the columns of a walk's timeseries.csv: name, unit and meaning "
-                                                 "(the table the CSV writer, the README and plots.py share)");
-  cols->add_option("--format", columns_format, "markdown (a table) or names (one per line)")
-      ->check(CLI::IsMember({"markdown", "names"}))
-      ->capture_default_str();
+  CommandLine c;
+  addRunCommands(app, c, keys_help);
+  addStudyCommands(app, c, keys_help);
 
   if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
   return armswing::cli::runCommand("armswing", [&] {
-    if (*walk) return cmdWalk(config_path, sets, out_dir, force);
-    if (*mdl) return cmdModel(sets, model_out);
-    if (*rep) return cmdReproduce(config_dir, reproduce_out, jobs, !no_report);
-    if (*rpt) return cmdReport(report_dir, !report_no_video);
-    if (*swp) return cmdSweep(config_path, sets, vary, sweep_out, jobs);
-    if (*view) return cmdView(view->remaining());
-    if (*cols) return cmdColumns(columns_format);
+    if (*c.walk) return cmdWalk(c.config_path, c.sets, c.out_dir, c.force);
+    if (*c.model) return cmdModel(c.sets, c.model_out);
+    if (*c.reproduce) return cmdReproduce(c.config_dir, c.reproduce_out, c.jobs, !c.no_report);
+    if (*c.report) return cmdReport(c.report_dir, !c.report_no_video);
+    if (*c.sweep) return cmdSweep(c.config_path, c.sets, c.vary, c.sweep_out, c.jobs);
+    if (*c.view) return cmdView(c.view->remaining());
+    if (*c.columns) return cmdColumns(c.columns_format);
     return 0;
   });
 }

@@ -103,6 +103,7 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
   if (!m.steady_valid) {
     m.shoulder_range_l = m.shoulder_range_r = m.shoulder_stride_range_l = m.shoulder_stride_range_r = nan;
     m.corr_shoulders = m.corr_shoulder_l_hip_r = m.corr_shoulder_r_hip_l = nan;
+    m.corr_shoulder_l_hip_l = m.corr_shoulder_r_hip_r = nan;
     m.moment_z_rms = m.moment_z_peak = m.moment_z_pred_rms = nan;
   } else {
     m.shoulder_range_l = range(shoulder_l_);
@@ -110,6 +111,8 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
     m.corr_shoulders = correlation(shoulder_l_, shoulder_r_);
     m.corr_shoulder_l_hip_r = correlation(shoulder_l_, hip_r_);
     m.corr_shoulder_r_hip_l = correlation(shoulder_r_, hip_l_);
+    m.corr_shoulder_l_hip_l = correlation(shoulder_l_, hip_l_);
+    m.corr_shoulder_r_hip_r = correlation(shoulder_r_, hip_r_);
     m.moment_z_rms = mz_count_ ? std::sqrt(mz_sum2_ / mz_count_) : nan;
     m.moment_z_pred_rms = mz_count_ ? std::sqrt(mz_pred_sum2_ / mz_count_) : nan;
     m.moment_z_peak = mz_count_ ? mz_peak_ : nan;

@@ -29,6 +29,9 @@ struct ArmSwingMetrics {
   double corr_shoulders = 0.0;
   // Correlation of each arm's shoulder flexion with the opposite hip's flexion.
   double corr_shoulder_l_hip_r = 0.0, corr_shoulder_r_hip_l = 0.0;
+  // Correlation of each arm's shoulder flexion with the same-side hip's flexion (arms.task=anti_normal
+  // asks for it to be positive).
+  double corr_shoulder_l_hip_l = 0.0, corr_shoulder_r_hip_r = 0.0;
   // Stance foot's measured vertical moment about its sole centre in single support: RMS and peak |·|.
   double moment_z_rms = 0.0, moment_z_peak = 0.0;
   // The controller's predicted stance moment in single support, RMS.

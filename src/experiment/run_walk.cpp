@@ -1,5 +1,6 @@
 #include "experiment/run_walk.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -62,41 +63,13 @@ void publish(const fs::path& staging, const fs::path& out_dir) {
   fs::rename(staging, out_dir);
 }
 
-// Walks the session to its end, writing timeseries.csv and qpos.csv into `staging` and the
-// measures into `s` (all but the plan's, which the caller sets, and the wall time).
-void walk(WalkSession& session, const fs::path& staging, const std::string& out_dir, bool progress, long log_every,
-          ArmSwingAccumulator& arm_swing, RunSummary& s) {
-  std::FILE* csv = std::fopen((staging / "timeseries.csv").c_str(), "w");
-  if (!csv) throw writeError("timeseries.csv", out_dir);
-  writeLogHeader(csv);
-  // qpos.csv: the full configuration at the same instants, for replay and rendering.
-  std::FILE* qcsv = std::fopen((staging / "qpos.csv").c_str(), "w");
-  if (!qcsv) {
-    std::fclose(csv);
-    throw writeError("qpos.csv", out_dir);
-  }
-  const mjModel* m = session.world().model();
-  std::fputs("time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz", qcsv);
-  for (int j = 1; j < m->njnt; ++j) std::fprintf(qcsv, ",%s", mj_id2name(m, mjOBJ_JOINT, j));
-  std::fputs("\n", qcsv);
+// What a walk's ticks add up to: task-tracking RMS, peak torques, ticks in a range margin, and
+// the tick counts of saturation, joint limits and a dropped moment level.
+struct TickTally {
+  explicit TickTally(int nu) : peak(nu, 0.0), margin_ticks(nu, 0) {}
 
-  const int nu = m->nu;
-  const Eigen::VectorXd& margin = session.controller().rangeMargin();
-  std::vector<double> peak(nu, 0.0);
-  std::vector<long> margin_ticks(nu, 0);
-  Rms com, swing, swing_ori, pelvis_z, pelvis, chest, head;
-  long ticks = 0;
-  int last_percent = -1;
-  SessionStatus st = SessionStatus::Running;
-  const auto loop_start = std::chrono::steady_clock::now();
-  while (st == SessionStatus::Running) {
-    if (interruptRequested()) {
-      std::fclose(csv), std::fclose(qcsv);
-      throw Interrupted();
-    }
-    st = session.tick();
-    if (st == SessionStatus::Failed) break;
-    const TickRecord& r = session.record();
+  // Adds one tick.
+  void add(const TickRecord& r, RunSummary& s) {
     const wbc::ControlResult& c = *r.control;
     const Eigen::VectorXd& e = c.task_error;
     com.add(e[kTaskCom]);
@@ -109,13 +82,99 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
     pelvis.add(e[kTaskPelvisOri] * kRadToDeg);
     chest.add(e[kTaskChestOri] * kRadToDeg);
     head.add(e[kTaskHeadOri] * kRadToDeg);
-    for (int i = 0; i < nu; ++i) {
+    for (size_t i = 0; i < peak.size(); ++i) {
       peak[i] = std::max(peak[i], std::abs(c.tau[i]));
       if (c.in_range_margin[i]) ++margin_ticks[i];
     }
     if (c.saturated > 0) ++s.saturated_ticks;
     if (r.joint_limits_active > 0) ++s.joint_limit_ticks;
     if (c.moment_level_dropped) ++s.moment_level_dropped_ticks;
+  }
+
+  // Writes the totals into the summary.
+  void finish(WalkSession& session, RunSummary& s) const {
+    s.rms_com = com.value();
+    s.rms_swing_foot = swing.value();
+    s.rms_swing_ori = swing_ori.value();
+    s.rms_pelvis_z = pelvis_z.value();
+    s.rms_pelvis_ori = pelvis.value();
+    s.rms_chest_ori = chest.value();
+    s.rms_head_ori = head.value();
+    const Eigen::VectorXd& margin = session.controller().rangeMargin();
+    for (size_t i = 0; i < peak.size(); ++i) {
+      const std::string& name = session.human().joints[i].name;
+      s.peak_torque[name] = peak[i];
+      if (margin[i] > 0.0) s.range_margin_ticks[name] = margin_ticks[i];
+    }
+  }
+
+  std::vector<double> peak;
+  std::vector<long> margin_ticks;
+  Rms com, swing, swing_ori, pelvis_z, pelvis, chest, head;
+};
+
+// A one-line progress bar with an ETA on stderr, redrawn when the percentage changes.
+class ProgressBar {
+ public:
+  // `end_s`: the simulated time at 100 %.
+  explicit ProgressBar(double end_s) : end_s_(end_s), start_(std::chrono::steady_clock::now()) {}
+  // Shows simulated time t (s).
+  void show(double t) {
+    const int percent = static_cast<int>(100.0 * t / end_s_);
+    if (percent == last_percent_) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double eta = percent > 0 ? elapsed * (100 - percent) / percent : 0.0;
+    const int filled = std::clamp(percent * 30 / 100, 0, 30);
+    std::fprintf(stderr, "\r  walking [%s%s] t = %6.2f / %.2f s, ETA %.0f s ", std::string(filled, '#').c_str(),
+                 std::string(30 - filled, '.').c_str(), t, end_s_, eta);
+    last_percent_ = percent;
+  }
+
+ private:
+  double end_s_;
+  std::chrono::steady_clock::time_point start_;
+  int last_percent_ = -1;
+};
+
+// Opens a log file in the staging directory; throws the write error naming out_dir.
+std::FILE* openLog(const fs::path& staging, const char* name, const std::string& out_dir) {
+  std::FILE* f = std::fopen((staging / name).c_str(), "w");
+  if (!f) throw writeError(name, out_dir);
+  return f;
+}
+
+// Walks the session to its end, writing timeseries.csv and qpos.csv into `staging` and the
+// measures into `s` (all but the plan's, which the caller sets, and the wall time).
+void walk(WalkSession& session, const fs::path& staging, const std::string& out_dir, bool progress, long log_every,
+          ArmSwingAccumulator& arm_swing, RunSummary& s) {
+  std::FILE* csv = openLog(staging, "timeseries.csv", out_dir);
+  writeLogHeader(csv);
+  // qpos.csv: the full configuration at the same instants, for replay and rendering.
+  std::FILE* qcsv = nullptr;
+  try {
+    qcsv = openLog(staging, "qpos.csv", out_dir);
+  } catch (...) {
+    std::fclose(csv);
+    throw;
+  }
+  const mjModel* m = session.world().model();
+  std::fputs("time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz", qcsv);
+  for (int j = 1; j < m->njnt; ++j) std::fprintf(qcsv, ",%s", mj_id2name(m, mjOBJ_JOINT, j));
+  std::fputs("\n", qcsv);
+
+  TickTally tally(m->nu);
+  ProgressBar bar(session.endTime());
+  long ticks = 0;
+  SessionStatus st = SessionStatus::Running;
+  while (st == SessionStatus::Running) {
+    if (interruptRequested()) {
+      std::fclose(csv), std::fclose(qcsv);
+      throw Interrupted();
+    }
+    st = session.tick();
+    if (st == SessionStatus::Failed) break;
+    const TickRecord& r = session.record();
+    tally.add(r, s);
     arm_swing.add(r);
     if (ticks % log_every == 0) {
       writeLogRow(csv, r);
@@ -125,17 +184,7 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
       std::fputs("\n", qcsv);
     }
     ++ticks;
-    if (progress) {
-      const int percent = static_cast<int>(100.0 * r.time / session.endTime());
-      if (percent != last_percent) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-        const double eta = percent > 0 ? elapsed * (100 - percent) / percent : 0.0;
-        const int filled = percent * 30 / 100;
-        std::fprintf(stderr, "\r  walking [%s%s] t = %6.2f / %.2f s, ETA %.0f s ", std::string(filled, '#').c_str(),
-                     std::string(30 - filled, '.').c_str(), r.time, session.endTime(), eta);
-        last_percent = percent;
-      }
-    }
+    if (progress) bar.show(r.time);
   }
   if (progress) std::fprintf(stderr, "\n");
   const bool csv_ok = std::fclose(csv) == 0, qcsv_ok = std::fclose(qcsv) == 0;
@@ -150,18 +199,7 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
   s.steps_completed = session.stepsCompleted();
   s.distance = session.robot().p_W_com().x() - session.comStart().x();
   s.arm_swing = arm_swing.result(s.status + (s.reason.empty() ? "" : ": " + s.reason));
-  s.rms_com = com.value();
-  s.rms_swing_foot = swing.value();
-  s.rms_swing_ori = swing_ori.value();
-  s.rms_pelvis_z = pelvis_z.value();
-  s.rms_pelvis_ori = pelvis.value();
-  s.rms_chest_ori = chest.value();
-  s.rms_head_ori = head.value();
-  for (int i = 0; i < nu; ++i) {
-    const std::string& name = session.human().joints[i].name;
-    s.peak_torque[name] = peak[i];
-    if (margin[i] > 0.0) s.range_margin_ticks[name] = margin_ticks[i];
-  }
+  tally.finish(session, s);
   s.warnings = sim::takeMujocoWarnings();
 }
 
@@ -212,6 +250,8 @@ std::string toJson(const RunSummary& s) {
       {"corr_shoulder_left_right", measure(a.corr_shoulders)},
       {"corr_shoulder_opposite_hip",
        {{"left_vs_hip_right", measure(a.corr_shoulder_l_hip_r)}, {"right_vs_hip_left", measure(a.corr_shoulder_r_hip_l)}}},
+      {"corr_shoulder_same_hip",
+       {{"left_vs_hip_left", measure(a.corr_shoulder_l_hip_l)}, {"right_vs_hip_right", measure(a.corr_shoulder_r_hip_r)}}},
       {"stance_moment_z_Nm",
        {{"rms", measure(a.moment_z_rms)}, {"peak", measure(a.moment_z_peak)}, {"rms_predicted", measure(a.moment_z_pred_rms)}}}};
   j["stance_yaw_slip_deg"] = {{"max", a.yaw_slip_max}, {"total", a.yaw_slip_total}};
