@@ -17,12 +17,14 @@ endif()
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-# config.cpp needs only headers of the other rooms (model/human_model.hpp for BodyParams).
+# config.cpp and config_registry.cpp need only headers of the other rooms (model/human_model.hpp
+# for BodyParams, gait/gait_plan.hpp for GaitParams).
 set(ARMSWING_SRC "${CMAKE_CURRENT_SOURCE_DIR}/../src")
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                -fno-omit-frame-pointer)
 
-add_executable(config_fuzz config_fuzz.cpp "${ARMSWING_SRC}/experiment/config.cpp")
+add_executable(config_fuzz config_fuzz.cpp "${ARMSWING_SRC}/experiment/config.cpp"
+                           "${ARMSWING_SRC}/experiment/config_registry.cpp")
 target_include_directories(config_fuzz PRIVATE "${ARMSWING_SRC}")
 # human_model.hpp names the data folder in a default argument; the fuzzer never reads it.
 target_compile_definitions(config_fuzz PRIVATE ARMSWING_DATA_DIR="${ARMSWING_SRC}/../data")

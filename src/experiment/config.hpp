@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gait/gait_plan.hpp"
 #include "model/human_model.hpp"
 
 namespace armswing::experiment {
@@ -22,32 +23,33 @@ class ConfigError : public std::runtime_error {
 // How the stance foot's vertical reaction moment is treated in single support.
 enum class FootMomentMode { Free, Zero, Limit };
 
+// gait.type: which standing crouch the walk starts from. The plan itself is the same for both
+// (ZMP preview control; the presets differ by their timing keys): the standing pelvis is set low
+// enough that the rear knee keeps 3% of its length at toe-off with the pelvis a whole step length
+// (Static: the COM is over the front foot) or 0.75 of one (Dynamic: it lags) ahead of the rear
+// foot (pelvisLeadAtToeOff in walk_plan.hpp).
+enum class GaitType { Static, Dynamic };
+
+// perturb.direction: the push's direction, W +x, −x, +y, −y.
+enum class PushDirection { Forward, Back, Left, Right };
+
+// perturb.body: the body pushed (the model's pelvis, torso or head), at its centre of mass.
+enum class PushBody { Pelvis, Torso, Head };
+
 // A complete, validated run configuration (SI units).
 struct Config {
   // body.height (m), body.mass (kg), body.sex (male|female).
   model::BodyParams body;
 
-  // gait.* keys.
-  struct Gait {
-    // gait.type: "static" or "dynamic".
-    std::string type = "static";
-    // gait.steps: number of swing phases (the last one closes the stance).
-    int steps = 8;
-    // gait.step_length: forward advance per step, m.
-    double step_length = 0.3;
-    // gait.step_width: lateral distance between the sole centres, m.
-    double step_width = 0.18;
-    // gait.half_period: double + single support of one step, s.
-    double half_period = 2.0;
-    // gait.double_support_ratio: fraction of the half period in double support.
-    double double_support_ratio = 0.4;
-    // gait.swing_height: peak swing-sole lift, m.
-    double swing_height = 0.05;
-    // gait.stand_time: quiet standing before the first step, s (at least the ZMP preview horizon,
-    // so the COM can start from rest).
-    double stand_time = 2.0;
-    // gait.rest_time: quiet standing after the last step, s.
-    double rest_time = 1.5;
+  // gait.* keys. The plan's own parameters (gait::GaitParams: its defaults are the keys'
+  // defaults) plus what the walk needs to stand up. The keys set steps, step_length, step_width,
+  // half_period, double_support_ratio, swing_height, stand_time and rest_time; planning fills the
+  // fields it measures on the standing model (com_height, gravity_mps2, the start positions,
+  // swing_zmp_gain, zmp_offset) and passes the others (plan_dt, preview_time, right_foot_first)
+  // as they are.
+  struct Gait : gait::GaitParams {
+    // gait.type: the standing crouch (see GaitType).
+    GaitType type = GaitType::Static;
     // gait.leg_extension: hip-ankle distance over straight leg length while walking (knees bent).
     double leg_extension = 0.92;
   } gait;
@@ -75,13 +77,13 @@ struct Config {
     // perturb.force: push magnitude, N (0 = no push).
     double force = 0.0;
     // perturb.direction: forward | back | left | right (W +x, −x, +y, −y).
-    std::string direction = "left";
+    PushDirection direction = PushDirection::Left;
     // perturb.time: simulation time at which the push starts, s.
     double time = 4.0;
     // perturb.duration: how long the push lasts, s.
     double duration = 0.1;
     // perturb.body: pelvis | torso | head; the force acts at the body's centre of mass.
-    std::string body = "torso";
+    PushBody body = PushBody::Torso;
   } perturb;
 
   // control.* keys.
@@ -138,7 +140,8 @@ std::vector<std::string> configKeyNames();
 // between keys, exactly as loadConfig does; throws ConfigError.
 void validateConfig(const Config& config);
 
-// True when every key has exactly the same value in a and b (no tolerance; every field is a key).
+// True when every key has exactly the same value in a and b (no tolerance). Every field is a key
+// except the gait::GaitParams fields that are no keys (Config::Gait), which are not compared.
 bool operator==(const Config& a, const Config& b);
 
 // Index of the candidate nearest to `name` in edit distance (a swap of two neighbours is one
@@ -149,5 +152,14 @@ std::optional<std::size_t> closestMatch(std::string_view name,
 
 // "free" | "zero" | "limit".
 std::string toString(FootMomentMode mode);
+
+// "static" | "dynamic".
+std::string toString(GaitType type);
+
+// "forward" | "back" | "left" | "right".
+std::string toString(PushDirection direction);
+
+// "pelvis" | "torso" | "head" (the model's body names).
+std::string toString(PushBody body);
 
 }  // namespace armswing::experiment

@@ -73,16 +73,8 @@ double swingZmpGain(const mjModel* m, const mjData* d) {
 // `gravity`: the model's |g|, m/s².
 gait::GaitParams gaitParams(const Config& c, const Eigen::Vector3d& p_L, const Eigen::Vector3d& p_R,
                             const Eigen::Vector3d& p_com, double gravity) {
-  gait::GaitParams g;
-  g.type = c.gait.type == "dynamic" ? gait::GaitType::Dynamic : gait::GaitType::Static;
-  g.steps = c.gait.steps;
-  g.step_length = c.gait.step_length;
-  g.step_width = c.gait.step_width;
-  g.half_period = c.gait.half_period;
-  g.double_support_ratio = c.gait.double_support_ratio;
-  g.swing_height = c.gait.swing_height;
-  g.stand_time = c.gait.stand_time;
-  g.rest_time = c.gait.rest_time;
+  // The keys' fields (and the plan's own defaults for the rest) as the config holds them.
+  gait::GaitParams g = c.gait;
   g.com_height = p_com.z();
   g.gravity_mps2 = gravity;
   g.p_W_soleL0 = p_L;
@@ -107,7 +99,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   // length (static: the COM is over the front foot) or about 0.75 of one (dynamic: it lags)
   // ahead of the rear foot.
   const double reach = 0.97 * human_.leg_length_m;
-  const double half_step = (config.gait.type == "static" ? 1.0 : 0.75) * config.gait.step_length;
+  const double half_step = (config.gait.type == GaitType::Static ? 1.0 : 0.75) * config.gait.step_length;
   z_pelvis_ref_ = human_.ankle_height_m + std::min(config.gait.leg_extension * human_.leg_length_m,
                                                    std::sqrt(reach * reach - half_step * half_step));
   StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
@@ -140,12 +132,14 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
                     config.perturb.time, end_time_, end_time_);
       throw ConfigError(msg);
     }
-    push_body_ = mj_name2id(m, mjOBJ_BODY, config.perturb.body.c_str());
-    const std::string& dir = config.perturb.direction;
-    const Eigen::Vector3d unit = dir == "forward" ? Eigen::Vector3d::UnitX()
-                                 : dir == "back"    ? Eigen::Vector3d(-Eigen::Vector3d::UnitX())
-                                 : dir == "left"    ? Eigen::Vector3d::UnitY()
-                                                    : Eigen::Vector3d(-Eigen::Vector3d::UnitY());
+    push_body_ = mj_name2id(m, mjOBJ_BODY, toString(config.perturb.body).c_str());
+    Eigen::Vector3d unit = Eigen::Vector3d::Zero();
+    switch (config.perturb.direction) {
+      case PushDirection::Forward: unit = Eigen::Vector3d::UnitX(); break;
+      case PushDirection::Back: unit = -Eigen::Vector3d::UnitX(); break;
+      case PushDirection::Left: unit = Eigen::Vector3d::UnitY(); break;
+      case PushDirection::Right: unit = -Eigen::Vector3d::UnitY(); break;
+    }
     f_W_push_ = config.perturb.force * unit;
   }
 

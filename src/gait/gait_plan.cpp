@@ -17,46 +17,47 @@ namespace {
 // Upper bound on the stored COM samples (dynamic gait), to catch absurd plan_dt / durations.
 constexpr double kMaxSamples = 1e7;
 
-// Throws std::invalid_argument "key = value is out of range (allowed: range)" unless ok.
-void require(bool ok, const char* key, double value, const char* allowed) {
+// Throws std::invalid_argument "GaitPlan: GaitParams::field = value, need allowed" unless ok. A
+// programming-error guard: user input is range-checked (with its key and source) by the run
+// configuration before any plan is built.
+void require(bool ok, const char* field, double value, const char* allowed) {
   if (ok) return;
   std::ostringstream message;
-  message << key << " = " << value << " is out of range (allowed: " << allowed << ")";
+  message << "GaitPlan: GaitParams::" << field << " = " << value << ", need " << allowed
+          << " (a caller's bug: parameters are checked before planning)";
   throw std::invalid_argument(message.str());
 }
 
 // Throws std::invalid_argument unless every coordinate of v is finite.
-void requireFinite(const Eigen::Ref<const Eigen::VectorXd>& v, const char* key) {
+void requireFinite(const Eigen::Ref<const Eigen::VectorXd>& v, const char* field) {
   if (v.allFinite()) return;
-  throw std::invalid_argument(std::string(key) + " must be finite");
+  throw std::invalid_argument(std::string("GaitPlan: GaitParams::") + field + " must be finite");
 }
 
-// Checks every parameter; the message names the config key, the value and the allowed range.
+// Checks the invariants the plan's arithmetic needs; the message names the GaitParams field.
 void validate(const GaitParams& p) {
-  require(p.steps >= 2, "gait.steps", p.steps, "integer >= 2");
-  require(p.step_length >= 0.0 && std::isfinite(p.step_length), "gait.step_length",
-          p.step_length, ">= 0 m");
-  require(p.step_width > 0.0 && std::isfinite(p.step_width), "gait.step_width", p.step_width,
-          "> 0 m");
-  require(p.half_period > 0.0 && std::isfinite(p.half_period), "gait.half_period",
-          p.half_period, "> 0 s");
-  require(p.double_support_ratio > 0.0 && p.double_support_ratio < 1.0,
-          "gait.double_support_ratio", p.double_support_ratio, "(0, 1), exclusive");
-  require(p.swing_height >= 0.0 && std::isfinite(p.swing_height), "gait.swing_height",
+  require(p.steps >= 2, "steps", p.steps, "integer >= 2");
+  require(p.step_length >= 0.0 && std::isfinite(p.step_length), "step_length", p.step_length,
+          ">= 0 m");
+  require(p.step_width > 0.0 && std::isfinite(p.step_width), "step_width", p.step_width, "> 0 m");
+  require(p.half_period > 0.0 && std::isfinite(p.half_period), "half_period", p.half_period,
+          "> 0 s");
+  require(p.double_support_ratio > 0.0 && p.double_support_ratio < 1.0, "double_support_ratio",
+          p.double_support_ratio, "(0, 1), exclusive");
+  require(p.swing_height >= 0.0 && std::isfinite(p.swing_height), "swing_height",
           p.swing_height, ">= 0 m");
-  require(p.gravity_mps2 > 0.0 && std::isfinite(p.gravity_mps2), "gravity", p.gravity_mps2, "(0, inf)");
-  require(p.com_height > 0.0 && std::isfinite(p.com_height), "gait.com_height", p.com_height,
-          "> 0 m");
-  require(p.stand_time >= 0.0 && std::isfinite(p.stand_time), "gait.stand_time", p.stand_time,
+  require(p.gravity_mps2 > 0.0 && std::isfinite(p.gravity_mps2), "gravity_mps2", p.gravity_mps2,
+          "(0, inf)");
+  require(p.com_height > 0.0 && std::isfinite(p.com_height), "com_height", p.com_height, "> 0 m");
+  require(p.stand_time >= 0.0 && std::isfinite(p.stand_time), "stand_time", p.stand_time,
           ">= 0 s");
-  require(p.rest_time >= 0.0 && std::isfinite(p.rest_time), "gait.rest_time", p.rest_time,
-          ">= 0 s");
-  require(p.plan_dt > 0.0 && std::isfinite(p.plan_dt), "gait.plan_dt", p.plan_dt, "> 0 s");
-  require(p.preview_time >= 0.0 && std::isfinite(p.preview_time), "gait.preview_time",
+  require(p.rest_time >= 0.0 && std::isfinite(p.rest_time), "rest_time", p.rest_time, ">= 0 s");
+  require(p.plan_dt > 0.0 && std::isfinite(p.plan_dt), "plan_dt", p.plan_dt, "> 0 s");
+  require(p.preview_time >= 0.0 && std::isfinite(p.preview_time), "preview_time",
           p.preview_time, ">= 0 s");
-  requireFinite(p.p_W_soleL0, "gait.p_W_soleL0");
-  requireFinite(p.p_W_soleR0, "gait.p_W_soleR0");
-  requireFinite(p.p_W_com0, "gait.p_W_com0");
+  requireFinite(p.p_W_soleL0, "p_W_soleL0");
+  requireFinite(p.p_W_soleR0, "p_W_soleR0");
+  requireFinite(p.p_W_com0, "p_W_com0");
 }
 
 }  // namespace
@@ -95,7 +96,7 @@ GaitPlan::GaitPlan(const GaitParams& params) : params_(params) {
   // Run the ZMP preview controller from rest at p_W_com0 over the whole plan.
   const double n_samples_real = std::ceil(duration_ / p.plan_dt - 1e-9) + 1.0;
   const double n_preview_real = std::round(p.preview_time / p.plan_dt);
-  require(n_samples_real + n_preview_real <= kMaxSamples, "gait.plan_dt", p.plan_dt,
+  require(n_samples_real + n_preview_real <= kMaxSamples, "plan_dt", p.plan_dt,
           "large enough for at most 1e7 samples over the plan and preview_time");
   const int n_samples = static_cast<int>(n_samples_real);
   const int n_preview = static_cast<int>(n_preview_real);

@@ -10,13 +10,9 @@ namespace armswing::gait {
 // Which feet are on the ground: both, or only the named stance foot.
 enum class Support { Double, Left, Right };
 
-// Static: COM moves foot to foot in double support. Dynamic: ZMP preview-control COM.
-enum class GaitType { Static, Dynamic };
-
-// Everything that defines a walk.
+// Everything that defines a walk. The defaults are the walk's: the run configuration holds this
+// struct for its gait.* keys and checks their user-facing ranges before a plan is built.
 struct GaitParams {
-  // Static or dynamic COM reference.
-  GaitType type = GaitType::Static;
   // Number of swing phases; the last one is a closing step that brings the feet side by side.
   int steps = 8;
   // Forward advance of each foot placement over the previous one, m.
@@ -33,10 +29,11 @@ struct GaitParams {
   double com_height = 0.9;
   // |g| of the model the plan is for (the cart-table model's gravity), m/s².
   double gravity_mps2 = 9.81;
-  // Quiet standing before the first step, s.
-  double stand_time = 1.0;
+  // Quiet standing before the first step, s (at least preview_time, so the COM can start from
+  // rest).
+  double stand_time = 2.0;
   // Quiet standing after the last step, s.
-  double rest_time = 1.0;
+  double rest_time = 1.5;
   // Sampling period of the precomputed COM trajectory (also the preview-control period), s.
   double plan_dt = 0.005;
   // Preview horizon of the ZMP controller, s.

@@ -63,7 +63,7 @@ TEST(Config, DefaultsMatchStruct) {
   const Config c = loadConfig("", {});
   EXPECT_TRUE(c == Config{});
   EXPECT_EQ(c.body.height_m, 1.75);
-  EXPECT_EQ(c.gait.type, "static");
+  EXPECT_EQ(c.gait.type, GaitType::Static);
   EXPECT_EQ(c.gait.steps, 8);
   EXPECT_EQ(c.control.foot_moment, FootMomentMode::Free);
   EXPECT_NO_THROW(validateConfig(Config{}));
@@ -91,7 +91,7 @@ TEST(Config, ParseTextAsLoadReadsFile) {
 
 TEST(Config, StaticPreset) {
   const Config c = loadConfig(kSource + "/configs/static.yaml", {});
-  EXPECT_EQ(c.gait.type, "static");
+  EXPECT_EQ(c.gait.type, GaitType::Static);
   EXPECT_EQ(c.gait.steps, 8);
   EXPECT_EQ(c.gait.step_length, 0.25);
   EXPECT_EQ(c.gait.step_width, 0.18);
@@ -103,7 +103,7 @@ TEST(Config, StaticPreset) {
 
 TEST(Config, DynamicPreset) {
   const Config c = loadConfig(kSource + "/configs/dynamic.yaml", {});
-  EXPECT_EQ(c.gait.type, "dynamic");
+  EXPECT_EQ(c.gait.type, GaitType::Dynamic);
   EXPECT_EQ(c.gait.steps, 16);
   EXPECT_EQ(c.gait.step_length, 0.3);
   EXPECT_EQ(c.gait.step_width, 0.18);
@@ -160,11 +160,16 @@ TEST(Config, EveryKeyReachesItsField) {
                                    "control.task_kp=300",
                                    "control.task_kd=30",
                                    "control.posture_kp=20",
-                                   "control.posture_kd=9"});
+                                   "control.posture_kd=9",
+                                   "perturb.force=50",
+                                   "perturb.direction=back",
+                                   "perturb.time=2.5",
+                                   "perturb.duration=0.2",
+                                   "perturb.body=head"});
   EXPECT_EQ(c.body.height_m, 1.6);
   EXPECT_EQ(c.body.mass_kg, 60.5);
   EXPECT_EQ(c.body.sex, model::Sex::Female);
-  EXPECT_EQ(c.gait.type, "dynamic");
+  EXPECT_EQ(c.gait.type, GaitType::Dynamic);
   EXPECT_EQ(c.gait.steps, 3);
   EXPECT_EQ(c.gait.step_length, 0.21);
   EXPECT_EQ(c.gait.step_width, 0.2);
@@ -185,6 +190,26 @@ TEST(Config, EveryKeyReachesItsField) {
   EXPECT_EQ(c.control.task_kd, 30.0);
   EXPECT_EQ(c.control.posture_kp, 20.0);
   EXPECT_EQ(c.control.posture_kd, 9.0);
+  EXPECT_EQ(c.perturb.force, 50.0);
+  EXPECT_EQ(c.perturb.direction, PushDirection::Back);
+  EXPECT_EQ(c.perturb.time, 2.5);
+  EXPECT_EQ(c.perturb.duration, 0.2);
+  EXPECT_EQ(c.perturb.body, PushBody::Head);
+}
+
+TEST(Config, GaitDefaultsAreThePlansOwn) {
+  // Config::Gait is gait::GaitParams: one set of defaults, the ones the walks use.
+  const Config c;
+  const gait::GaitParams plan;
+  EXPECT_EQ(c.gait.steps, plan.steps);
+  EXPECT_EQ(c.gait.step_length, plan.step_length);
+  EXPECT_EQ(c.gait.stand_time, 2.0);
+  EXPECT_EQ(plan.stand_time, 2.0);
+  EXPECT_EQ(c.gait.rest_time, 1.5);
+  EXPECT_EQ(plan.rest_time, 1.5);
+  EXPECT_EQ(c.gait.type, GaitType::Static);
+  EXPECT_EQ(c.perturb.direction, PushDirection::Left);
+  EXPECT_EQ(c.perturb.body, PushBody::Torso);
 }
 
 TEST(Config, ApplyOverride) {
@@ -286,6 +311,9 @@ TEST(Config, ErrorBadEnum) {
                  {"control.foot_moment", "'Free'", "--set", "one of free, zero, limit"});
   expectContains(setError({"gait.type=walk"}), {"gait.type", "'walk'", "one of static, dynamic"});
   expectContains(setError({"body.sex=m"}), {"body.sex", "'m'", "one of male, female"});
+  expectContains(setError({"perturb.direction=up"}),
+                 {"perturb.direction", "'up'", "one of forward, back, left, right"});
+  expectContains(setError({"perturb.body=arm"}), {"perturb.body", "'arm'", "one of pelvis, torso, head"});
 }
 
 TEST(Config, ErrorMissingEquals) {
@@ -359,6 +387,7 @@ TEST(Config, RoundTripExact) {
       "", {"body.height=1.7300000000000002", "body.sex=female", "gait.type=dynamic",
            "gait.steps=17", "gait.step_length=0.1", "gait.double_support_ratio=0.3333333333333333",
            "ground.patch_friction=0.30000000000000004", "ground.patch_start=-123456.789",
+           "perturb.direction=right", "perturb.body=pelvis",
            "sim.timestep=1e-4", "control.foot_moment=limit", "control.task_kp=99999.99999999999",
            "control.posture_kd=1e-300"});
   c.gait.leg_extension = 0.9 + 1e-16;  // not the nearest double to any short decimal
@@ -417,6 +446,15 @@ TEST(Config, FootMomentModeNames) {
   EXPECT_EQ(toString(FootMomentMode::Free), "free");
   EXPECT_EQ(toString(FootMomentMode::Zero), "zero");
   EXPECT_EQ(toString(FootMomentMode::Limit), "limit");
+}
+
+TEST(Config, EnumNames) {
+  EXPECT_EQ(toString(GaitType::Static), "static");
+  EXPECT_EQ(toString(GaitType::Dynamic), "dynamic");
+  EXPECT_EQ(toString(PushDirection::Forward), "forward");
+  EXPECT_EQ(toString(PushDirection::Right), "right");
+  EXPECT_EQ(toString(PushBody::Pelvis), "pelvis");
+  EXPECT_EQ(toString(PushBody::Head), "head");
 }
 
 TEST(Config, ClosestMatchIsTheDidYouMean) {

@@ -53,7 +53,6 @@ TEST(GaitPlanAllocation, SampleDoesNotAllocate) {
   EXPECT_EQ(allocationsWhileSampling(*probe), 0);
   delete probe;
 
-  p.type = GaitType::Dynamic;
   p.half_period = 0.5;
   p.double_support_ratio = 0.1;
   p.steps = 16;

@@ -17,7 +17,6 @@ constexpr double kGravity_mps2 = 9.81;
 // (1.6 s) and for the COM to settle (time constant sqrt(0.9 / 9.81) ~ 0.3 s).
 GaitParams dynamicPreset(double step_length_m) {
   GaitParams params;
-  params.type = GaitType::Dynamic;
   params.steps = 16;
   params.step_length = step_length_m;
   params.half_period = 0.5;

@@ -13,7 +13,6 @@ namespace {
 // The static preset: slow steps with a long double support.
 GaitParams staticPreset() {
   GaitParams params;
-  params.type = GaitType::Static;
   params.steps = 8;
   params.step_length = 0.3;
   params.half_period = 2.0;
@@ -255,7 +254,7 @@ TEST(GaitPlan, RejectsInvalidParametersNamingTheKey) {
   EXPECT_NO_THROW(GaitPlan{good});
   GaitParams p = good;
   p.steps = 1;
-  expectRejected(p, "gait.steps");
+  expectRejected(p, "GaitParams::steps");
   try {
     GaitPlan plan(p);
   } catch (const std::invalid_argument& e) {
@@ -263,19 +262,19 @@ TEST(GaitPlan, RejectsInvalidParametersNamingTheKey) {
     EXPECT_NE(std::string(e.what()).find("1"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find(">= 2"), std::string::npos) << e.what();
   }
-  p = good; p.step_length = -0.1; expectRejected(p, "gait.step_length");
-  p = good; p.step_length = std::nan(""); expectRejected(p, "gait.step_length");
-  p = good; p.step_width = 0.0; expectRejected(p, "gait.step_width");
-  p = good; p.half_period = 0.0; expectRejected(p, "gait.half_period");
-  p = good; p.double_support_ratio = 0.0; expectRejected(p, "gait.double_support_ratio");
-  p = good; p.double_support_ratio = 1.0; expectRejected(p, "gait.double_support_ratio");
-  p = good; p.swing_height = -0.01; expectRejected(p, "gait.swing_height");
-  p = good; p.com_height = 0.0; expectRejected(p, "gait.com_height");
-  p = good; p.plan_dt = 0.0; expectRejected(p, "gait.plan_dt");
-  p = good; p.stand_time = -1.0; expectRejected(p, "gait.stand_time");
-  p = good; p.rest_time = -1.0; expectRejected(p, "gait.rest_time");
-  p = good; p.preview_time = -1.0; expectRejected(p, "gait.preview_time");
-  p = good; p.type = GaitType::Dynamic; p.plan_dt = 1e-7; expectRejected(p, "gait.plan_dt");
+  p = good; p.step_length = -0.1; expectRejected(p, "GaitParams::step_length");
+  p = good; p.step_length = std::nan(""); expectRejected(p, "GaitParams::step_length");
+  p = good; p.step_width = 0.0; expectRejected(p, "GaitParams::step_width");
+  p = good; p.half_period = 0.0; expectRejected(p, "GaitParams::half_period");
+  p = good; p.double_support_ratio = 0.0; expectRejected(p, "GaitParams::double_support_ratio");
+  p = good; p.double_support_ratio = 1.0; expectRejected(p, "GaitParams::double_support_ratio");
+  p = good; p.swing_height = -0.01; expectRejected(p, "GaitParams::swing_height");
+  p = good; p.com_height = 0.0; expectRejected(p, "GaitParams::com_height");
+  p = good; p.plan_dt = 0.0; expectRejected(p, "GaitParams::plan_dt");
+  p = good; p.stand_time = -1.0; expectRejected(p, "GaitParams::stand_time");
+  p = good; p.rest_time = -1.0; expectRejected(p, "GaitParams::rest_time");
+  p = good; p.preview_time = -1.0; expectRejected(p, "GaitParams::preview_time");
+  p = good; p.plan_dt = 1e-7; expectRejected(p, "GaitParams::plan_dt");
   // Zero step length (walking in place) and zero swing height are allowed.
   p = good; p.step_length = 0.0; p.swing_height = 0.0;
   EXPECT_NO_THROW(GaitPlan{p});
