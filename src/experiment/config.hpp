@@ -36,6 +36,10 @@ enum class PushDirection { Forward, Back, Left, Right };
 // perturb.body: the body pushed (the model's pelvis, torso or head), at its centre of mass.
 enum class PushBody { Pelvis, Torso, Head };
 
+// arms.task: what the arms are asked to do (wired into the controller elsewhere; today the arms
+// are in no task whatever the value).
+enum class ArmTask { None, Bound, AntiNormal, Carry };
+
 // A complete, validated run configuration (SI units).
 struct Config {
   // body.height (m), body.mass (kg), body.sex (male|female).
@@ -101,6 +105,14 @@ struct Config {
     // control.posture_kd: posture damping, 1/s.
     double posture_kd = 10.0;
   } control;
+
+  // arms.* keys (parsed and checked here; the controller does not read them yet).
+  struct Arms {
+    // arms.task: none | bound | anti_normal | carry.
+    ArmTask task = ArmTask::None;
+    // arms.amplitude: shoulder-flexion amplitude of arms.task=anti_normal, deg, in (0, 90].
+    double amplitude_deg = 15.0;
+  } arms;
 };
 
 // A `key=value` override that messages name by its own source instead of "--set".
@@ -152,6 +164,9 @@ std::optional<std::size_t> closestMatch(std::string_view name,
 
 // "free" | "zero" | "limit".
 std::string toString(FootMomentMode mode);
+
+// "none" | "bound" | "anti_normal" | "carry".
+std::string toString(ArmTask task);
 
 // "static" | "dynamic".
 std::string toString(GaitType type);

@@ -54,6 +54,12 @@ const std::vector<std::string>& choiceNames(PushBody) {
   return names;
 }
 
+// Choice names of ArmTask, in enumerator order.
+const std::vector<std::string>& choiceNames(ArmTask) {
+  static const std::vector<std::string> names{"none", "bound", "anti_normal", "carry"};
+  return names;
+}
+
 // Field -> Value.
 Value toValue(double d) { return d; }
 // Field -> Value.
@@ -106,6 +112,7 @@ const std::vector<Key>& registry() {
   using S = Config::Sim;
   using C = Config::Control;
   using P = Config::Perturb;
+  using A = Config::Arms;
   // clang-format off
   static const std::vector<Key> keys = {
       {"body.height", field<&Config::body, &BodyParams::height_m>(),
@@ -166,6 +173,10 @@ const std::vector<Key>& registry() {
        closed(0, 1e4), {}, "1/s^2", "posture stiffness"},
       {"control.posture_kd", field<&Config::control, &C::posture_kd>(),
        closed(0, 1e3), {}, "1/s", "posture damping"},
+      {"arms.task", field<&Config::arms, &A::task>(),
+       {}, choiceNames(ArmTask{}), "", "what the arms are asked"},
+      {"arms.amplitude", field<&Config::arms, &A::amplitude_deg>(),
+       openLow(0, 90), {}, "deg", "anti_normal shoulder swing"},
   };
   // clang-format on
   return keys;
@@ -260,6 +271,8 @@ bool isGroup(std::string_view name) {
 using namespace config_registry;
 
 std::string configKeysHelp() {
+  // Widest range column; a longer range (a long list of choices) shifts only its own meaning.
+  constexpr std::size_t kMaxRangeWidth = 23;
   struct Row {
     std::string name, kind, def, range, meaning;
   };
@@ -271,10 +284,10 @@ std::string configKeysHelp() {
                     "default " + formatValue(k.access.get(defaults)), helpRangeText(k), k.meaning});
     w_name = std::max(w_name, rows.back().name.size());
     w_def = std::max(w_def, rows.back().def.size());
-    w_range = std::max(w_range, rows.back().range.size());
+    w_range = std::min(kMaxRangeWidth, std::max(w_range, rows.back().range.size()));
   }
   const auto pad = [](const std::string& s, std::size_t w) {
-    return s + std::string(w - s.size(), ' ');
+    return s + std::string(w - std::min(w, s.size()), ' ');
   };
   std::string out;
   for (const Row& r : rows)
@@ -290,6 +303,8 @@ std::vector<std::string> configKeyNames() {
 }
 
 std::string toString(FootMomentMode mode) { return std::get<std::string>(toValue(mode)); }
+
+std::string toString(ArmTask task) { return std::get<std::string>(toValue(task)); }
 
 std::string toString(GaitType type) { return std::get<std::string>(toValue(type)); }
 

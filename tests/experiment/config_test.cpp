@@ -165,7 +165,9 @@ TEST(Config, EveryKeyReachesItsField) {
                                    "perturb.direction=back",
                                    "perturb.time=2.5",
                                    "perturb.duration=0.2",
-                                   "perturb.body=head"});
+                                   "perturb.body=head",
+                                   "arms.task=anti_normal",
+                                   "arms.amplitude=20"});
   EXPECT_EQ(c.body.height_m, 1.6);
   EXPECT_EQ(c.body.mass_kg, 60.5);
   EXPECT_EQ(c.body.sex, model::Sex::Female);
@@ -195,6 +197,8 @@ TEST(Config, EveryKeyReachesItsField) {
   EXPECT_EQ(c.perturb.time, 2.5);
   EXPECT_EQ(c.perturb.duration, 0.2);
   EXPECT_EQ(c.perturb.body, PushBody::Head);
+  EXPECT_EQ(c.arms.task, ArmTask::AntiNormal);
+  EXPECT_EQ(c.arms.amplitude_deg, 20.0);
 }
 
 TEST(Config, GaitDefaultsAreThePlansOwn) {
@@ -208,6 +212,8 @@ TEST(Config, GaitDefaultsAreThePlansOwn) {
   EXPECT_EQ(c.gait.rest_time, 1.5);
   EXPECT_EQ(plan.rest_time, 1.5);
   EXPECT_EQ(c.gait.type, GaitType::Static);
+  EXPECT_EQ(c.arms.task, ArmTask::None);
+  EXPECT_EQ(c.arms.amplitude_deg, 15.0);
   EXPECT_EQ(c.perturb.direction, PushDirection::Left);
   EXPECT_EQ(c.perturb.body, PushBody::Torso);
 }
@@ -272,7 +278,7 @@ TEST(Config, ErrorUnknownKeyWithSuggestion) {
   const std::string far = setError({"gait.wobble=1"});
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
   expectContains(far, {"unknown key 'gait.wobble'", "gait.steps", "gait.step_length"});
-  expectContains(setError({"zzz.q=1"}), {"key groups: body gait ground sim perturb control"});
+  expectContains(setError({"zzz.q=1"}), {"key groups: body gait ground sim perturb control arms"});
 }
 
 TEST(Config, ErrorWrongType) {
@@ -314,6 +320,27 @@ TEST(Config, ErrorBadEnum) {
   expectContains(setError({"perturb.direction=up"}),
                  {"perturb.direction", "'up'", "one of forward, back, left, right"});
   expectContains(setError({"perturb.body=arm"}), {"perturb.body", "'arm'", "one of pelvis, torso, head"});
+}
+
+TEST(Config, ArmsKeys) {
+  expectContains(setError({"arms.task=hug"}),
+                 {"arms.task", "'hug'", "--set", "one of none, bound, anti_normal, carry"});
+  try {
+    Config c;
+    applyOverride(c, "arms.task=hug");
+    ADD_FAILURE() << "arms.task=hug accepted";
+  } catch (const ConfigError& e) {
+    expectContains(e.what(), {"arms.task", "hug", "none", "bound", "anti_normal", "carry"});
+  }
+  for (const char* task : {"none", "bound", "anti_normal", "carry"})
+    EXPECT_EQ(toString(loadConfig("", {std::string("arms.task=") + task}).arms.task), task);
+  EXPECT_EQ(loadConfig("", {"arms.amplitude=90"}).arms.amplitude_deg, 90.0);
+  expectContains(setError({"arms.amplitude=0"}), {"arms.amplitude", "'0'", "(0, 90] deg"});
+  expectContains(setError({"arms.amplitude=91"}), {"arms.amplitude", "'91'", "(0, 90] deg"});
+  const std::string yaml = toYaml(Config{});
+  expectContains(yaml, {"arms:\n", "  task: none", "  amplitude: 15"});
+  expectContains(configKeysHelp(), {"arms.task", "none|bound|anti_normal|carry", "arms.amplitude",
+                                    "(0, 90] deg"});
 }
 
 TEST(Config, ErrorMissingEquals) {
@@ -387,7 +414,7 @@ TEST(Config, RoundTripExact) {
       "", {"body.height=1.7300000000000002", "body.sex=female", "gait.type=dynamic",
            "gait.steps=17", "gait.step_length=0.1", "gait.double_support_ratio=0.3333333333333333",
            "ground.patch_friction=0.30000000000000004", "ground.patch_start=-123456.789",
-           "perturb.direction=right", "perturb.body=pelvis",
+           "perturb.direction=right", "perturb.body=pelvis", "arms.task=carry", "arms.amplitude=0.1",
            "sim.timestep=1e-4", "control.foot_moment=limit", "control.task_kp=99999.99999999999",
            "control.posture_kd=1e-300"});
   c.gait.leg_extension = 0.9 + 1e-16;  // not the nearest double to any short decimal
@@ -426,7 +453,7 @@ TEST(Config, EqualityComparesEveryKey) {
 TEST(Config, HelpListsEveryKey) {
   const std::string help = configKeysHelp();
   const std::vector<std::string> names = configKeyNames();
-  EXPECT_EQ(names.size(), 29u);
+  EXPECT_EQ(names.size(), 31u);
   EXPECT_EQ(names.front(), "body.height");
   for (const std::string& name : names)
     EXPECT_NE(help.find("  " + name + " "), std::string::npos) << name;
@@ -449,6 +476,10 @@ TEST(Config, FootMomentModeNames) {
 }
 
 TEST(Config, EnumNames) {
+  EXPECT_EQ(toString(ArmTask::None), "none");
+  EXPECT_EQ(toString(ArmTask::Bound), "bound");
+  EXPECT_EQ(toString(ArmTask::AntiNormal), "anti_normal");
+  EXPECT_EQ(toString(ArmTask::Carry), "carry");
   EXPECT_EQ(toString(GaitType::Static), "static");
   EXPECT_EQ(toString(GaitType::Dynamic), "dynamic");
   EXPECT_EQ(toString(PushDirection::Forward), "forward");
