@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "experiment/foot_moment_policy.hpp"
 #include "experiment/standing_pose.hpp"
 #include "gait/support_polygon.hpp"
 
@@ -188,10 +189,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   }
   robot_->update(d->qpos, d->qvel);
 
-  wbc::FootMomentPolicy policy;
-  policy.limited = config.control.foot_moment != FootMomentMode::Free;
-  policy.limit_Nm = config.control.foot_moment == FootMomentMode::Limit ? config.control.foot_moment_limit : 0.0;
-  controller_->setFootMomentPolicy(policy);
+  controller_->setFootMomentPolicy(footMomentPolicy(config.control));
 
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};

@@ -11,6 +11,7 @@
 #include <memory>
 #include <thread>
 
+#include "experiment/foot_moment_policy.hpp"
 #include "experiment/walk_session.hpp"
 #include "viz/display.hpp"
 #include "viz/errors.hpp"
@@ -87,14 +88,6 @@ std::string modeText(const experiment::Config& c) {
 
 // The |m_z| bound (N m) of a free-to-zero ramp begun at t0_s, at t_s; 0 once it has run out.
 double rampBound(double t0_s, double t_s) { return std::max(0.0, kZeroRampFrom_Nm * (1.0 - (t_s - t0_s) / kZeroRamp_s)); }
-
-// The controller's foot-moment policy for a config's mode.
-wbc::FootMomentPolicy policyOf(const experiment::Config& c) {
-  wbc::FootMomentPolicy p;
-  p.limited = c.control.foot_moment != FootMomentMode::Free;
-  p.limit_Nm = c.control.foot_moment == FootMomentMode::Limit ? c.control.foot_moment_limit : 0.0;
-  return p;
-}
 
 // The window, the renderer and the walk; one per runViewer.
 class Viewer {
@@ -324,7 +317,7 @@ void Viewer::handleMouse() {
 
 void Viewer::applyPolicy(double t_s) {
   if (!session_) return;
-  wbc::FootMomentPolicy policy = policyOf(config_);
+  wbc::FootMomentPolicy policy = experiment::footMomentPolicy(config_.control);
   if (std::isfinite(ramp_t0_)) {
     policy.limit_Nm = rampBound(ramp_t0_, t_s);
     if (policy.limit_Nm <= 0.0) ramp_t0_ = NAN;
