@@ -189,7 +189,7 @@ std::string toJson(const RunSummary& s) {
   j["range_margin_ticks"] = s.range_margin_ticks;
   j["plan"] = {{"cop_error_max_m", measure(s.plan_cop_error)},
                {"cop_outside_support_max_m", s.plan_cop_outside},
-               {"cop_outside_tolerance_m", WalkSession::kPlanCopTolerance},
+               {"cop_outside_tolerance_m", kPlanCopTolerance},
                {"dry_run_failure", s.plan_failure},
                {"infeasible", s.plan_infeasible},
                {"walked_with_force", s.plan_forced}};

@@ -15,7 +15,7 @@ namespace armswing::experiment {
 // What summary.json holds.
 struct RunSummary {
   // "finished", "fell", "failed", or "infeasible" (the plan's centre of pressure leaves the
-  // feet, so the walk was not started; see WalkSession::planInfeasibility).
+  // feet, so the walk was not started; see planInfeasibility in walk_plan.hpp).
   std::string status;
   // Why it fell or failed.
   std::string reason;

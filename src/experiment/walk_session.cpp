@@ -1,3 +1,4 @@
+// One walk: building it from a config (planning is walk_plan.cpp) and stepping it tick by tick.
 #include "experiment/walk_session.hpp"
 
 #include <algorithm>
@@ -6,8 +7,6 @@
 #include <limits>
 
 #include "experiment/foot_moment_policy.hpp"
-#include "experiment/standing_pose.hpp"
-#include "gait/support_polygon.hpp"
 
 namespace armswing::experiment {
 
@@ -29,60 +28,8 @@ int jointQposAddress(const mjModel* m, const char* name) {
   return m->jnt_qposadr[id];
 }
 
-// The controller's status in words.
-const char* controlStatusText(wbc::ControlStatus s) {
-  switch (s) {
-    case wbc::ControlStatus::Ok: return "ok";
-    case wbc::ControlStatus::SingularContact: return "singular contact space (Λ_c or Φ)";
-    case wbc::ControlStatus::SingularTask: return "singular task inertia (Λ*)";
-    case wbc::ControlStatus::NonFinite: return "non-finite torque";
-  }
-  return "unknown controller status";
-}
-
 // Yaw of a rotation about W z, rad.
 double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
-
-// The gait parameters a config asks for, given where the feet and COM start.
-// Swing-leg ZMP gain (s²). The swing leg, accelerating with its sole, shifts the whole-body ZMP
-// by −Σ m_i δz_i ẍ_i/(M g) + L̇_y/(M g). Modelled as a rigid leg pivoting about the hip: its COM
-// moves with the fraction f = |hip→leg COM|/|hip→sole| of the sole's acceleration a at depth
-// δz below the whole-body COM, and it spins at α = a/|hip→sole| with pitch inertia I about its
-// own COM. Per unit sole acceleration: (m_leg f δz + I/|hip→sole|)/(M g).
-double swingZmpGain(const mjModel* m, const mjData* d) {
-  const int thigh = mj_name2id(m, mjOBJ_BODY, "thigh_l");
-  const int sole = mj_name2id(m, mjOBJ_SITE, armswing::model::names::kSoleSiteL);
-  const Eigen::Vector3d p_hip = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * thigh);
-  const Eigen::Vector3d p_leg = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * thigh);
-  const Eigen::Vector3d p_sole = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * sole);
-  const Eigen::Vector3d p_com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com);
-  const double leg_length = (p_sole - p_hip).norm();
-  const double f = (p_leg - p_hip).norm() / leg_length;
-  // Pitch (W y) inertia of the leg's bodies about the leg COM.
-  double I_yy = 0.0;
-  for (int b = thigh; b < m->nbody && (b == thigh || m->body_parentid[b] >= thigh); ++b) {
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->ximat + 9 * b);
-    const Eigen::Vector3d I_principal = Eigen::Map<const Eigen::Vector3d>(m->body_inertia + 3 * b);
-    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b) - p_leg;
-    I_yy += (R * I_principal.asDiagonal() * R.transpose())(1, 1) + m->body_mass[b] * (r.x() * r.x() + r.z() * r.z());
-  }
-  const double m_leg = m->body_subtreemass[thigh];
-  return (m_leg * f * (p_com.z() - p_leg.z()) + I_yy / leg_length) /
-         (m->body_subtreemass[0] * -m->opt.gravity[2]);
-}
-
-// `gravity`: the model's |g|, m/s².
-gait::GaitParams gaitParams(const Config& c, const Eigen::Vector3d& p_L, const Eigen::Vector3d& p_R,
-                            const Eigen::Vector3d& p_com, double gravity) {
-  // The keys' fields (and the plan's own defaults for the rest) as the config holds them.
-  gait::GaitParams g = c.gait;
-  g.com_height = p_com.z();
-  g.gravity_mps2 = gravity;
-  g.p_W_soleL0 = p_L;
-  g.p_W_soleR0 = p_R;
-  g.p_W_com0 = p_com.head<2>();
-  return g;
-}
 
 }  // namespace
 
@@ -95,55 +42,60 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   const mjModel* m = world_->model();
   mjData* d = world_->data();
 
-  // Quiet standing: feet at ±width/2, knees bent to the configured leg extension, and low enough
-  // that the rear knee keeps 3% of its length in reserve at toe-off, when the pelvis is a step
-  // length (static: the COM is over the front foot) or about 0.75 of one (dynamic: it lags)
-  // ahead of the rear foot.
-  const double reach = 0.97 * human_.leg_length_m;
-  const double half_step = (config.gait.type == GaitType::Static ? 1.0 : 0.75) * config.gait.step_length;
-  z_pelvis_ref_ = human_.ankle_height_m + std::min(config.gait.leg_extension * human_.leg_length_m,
-                                                   std::sqrt(reach * reach - half_step * half_step));
-  StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
-                        Eigen::Vector3d(0, -0.5 * config.gait.step_width, 0), z_pelvis_ref_};
-  for (int i = 0; i < m->nu; ++i) d->qpos[robot::kBaseQposDim + i] = human_.joints[i].nominal_rad;
-  const double residual = solveStandingPose(m, d, target);
-  if (residual > 1e-6) {
-    throw ConfigError("gait.leg_extension: value '" + std::to_string(config.gait.leg_extension) +
-                      "' gives no standing pose with feet " + std::to_string(config.gait.step_width) +
-                      " m apart (residual " + std::to_string(residual) + "); allowed: a smaller extension or width");
-  }
-  mju_zero(d->qvel, m->nv);
-  mj_forward(m, d);
-
+  z_pelvis_ref_ = standForWalk(config, human_, m, d);
   robot_ = std::make_unique<robot::RobotView>(m);
   robot_->update(d->qpos, d->qvel);
   const std::array<int, 2>& soles = world_->soleSites();
-  gait::GaitParams gp = gaitParams(config, robot_->p_W_site(soles[0]), robot_->p_W_site(soles[1]), robot_->p_W_com(),
-                                   -m->opt.gravity[2]);
-  gp.swing_zmp_gain = swingZmpGain(m, d);
-  plan_ = std::make_unique<gait::GaitPlan>(gp);
+  auto first_plan = std::make_unique<gait::GaitPlan>(gaitParams(config.gait, m, d, *robot_, soles));
   com_start_ = robot_->p_W_com().head<2>();
-  com_height_ = robot_->p_W_com().z();
-  end_time_ = plan_->duration();
-  if (config.perturb.force > 0.0) {
-    if (config.perturb.time >= end_time_) {
-      char msg[256];
-      std::snprintf(msg, sizeof msg,
-                    "perturb.time: value '%g' is not during the walk, which ends at %.3f s; allowed: [0, %.3f)",
-                    config.perturb.time, end_time_, end_time_);
-      throw ConfigError(msg);
-    }
-    push_body_ = mj_name2id(m, mjOBJ_BODY, toString(config.perturb.body).c_str());
-    Eigen::Vector3d unit = Eigen::Vector3d::Zero();
-    switch (config.perturb.direction) {
-      case PushDirection::Forward: unit = Eigen::Vector3d::UnitX(); break;
-      case PushDirection::Back: unit = -Eigen::Vector3d::UnitX(); break;
-      case PushDirection::Left: unit = Eigen::Vector3d::UnitY(); break;
-      case PushDirection::Right: unit = -Eigen::Vector3d::UnitY(); break;
-    }
-    f_W_push_ = config.perturb.force * unit;
-  }
+  end_time_ = first_plan->duration();
+  setUpPush(m);
+  buildController(m, d);
 
+  // Planning dry-runs the controller along candidate plans through this walk's own fillReference.
+  const FillReference fill = [this](const gait::GaitPlan& plan, double t) -> const gait::GaitSample& {
+    plan_ = &plan;
+    fillReference(t);
+    return sample_;
+  };
+  const DryRunRig rig{m, *robot_, *controller_, ref_, fill, soles,
+                      human_.foot_length_m, human_.foot_width_m, config.sim.timestep};
+  CorrectedPlan corrected = correctPlan(std::move(first_plan), d->qpos, rig);
+  walk_plan_ = std::move(corrected.plan);
+  plan_ = walk_plan_.get();
+  plan_check_ = corrected.check;
+  robot_->update(d->qpos, d->qvel);
+
+  controller_->setFootMomentPolicy(footMomentPolicy(config.control));
+
+  qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
+  qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
+  foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
+}
+
+void WalkSession::setUpPush(const mjModel* m) {
+  if (config_.perturb.force <= 0.0) return;
+  if (config_.perturb.time >= end_time_) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "perturb.time: value '%g' is not during the walk, which ends at %.3f s; allowed: [0, %.3f)",
+                  config_.perturb.time, end_time_, end_time_);
+    throw ConfigError(msg);
+  }
+  push_body_ = mj_name2id(m, mjOBJ_BODY, toString(config_.perturb.body).c_str());
+  Eigen::Vector3d unit = Eigen::Vector3d::Zero();
+  switch (config_.perturb.direction) {
+    case PushDirection::Forward: unit = Eigen::Vector3d::UnitX(); break;
+    case PushDirection::Back: unit = -Eigen::Vector3d::UnitX(); break;
+    case PushDirection::Left: unit = Eigen::Vector3d::UnitY(); break;
+    case PushDirection::Right: unit = -Eigen::Vector3d::UnitY(); break;
+  }
+  f_W_push_ = config_.perturb.force * unit;
+}
+
+void WalkSession::buildController(const mjModel* m, const mjData* d) {
+  namespace names = armswing::model::names;
+  const std::array<int, 2>& soles = world_->soleSites();
   wbc::FrameIds ids{{soles[0], soles[1]},
                     mj_name2id(m, mjOBJ_BODY, names::kPelvis),
                     mj_name2id(m, mjOBJ_BODY, names::kTorso),
@@ -156,8 +108,8 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
     const std::string& name = human_.joints[i].name;
     range_margin[i] = name.rfind("shoulder_", 0) == 0 || name.rfind("elbow_", 0) == 0 ? kArmRangeMargin : 0.0;
   }
-  const wbc::Gains gains{config.control.task_kp, config.control.task_kd, config.control.posture_kp,
-                         config.control.posture_kd};
+  const wbc::Gains gains{config_.control.task_kp, config_.control.task_kd, config_.control.posture_kp,
+                         config_.control.posture_kd};
   controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, ids, q_nominal, torque_limit, range_margin, gains);
   // Orientation targets: the upright starting orientation.
   ref_.R_W_pelvis = robot_->R_W_body(ids.pelvis);
@@ -165,35 +117,6 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   ref_.R_W_head = robot_->R_W_body(ids.head);
   ref_.z_W_pelvis = robot_->p_W_body(ids.pelvis).z();
   ref_.R_W_swing = Eigen::Matrix3d::Identity();
-
-  // Multibody ZMP correction: dry-run the controller on its own model, and move the planned
-  // cart-table ZMP by the CoP error it predicts, until the whole-body CoP follows ZMP_ref. Every
-  // corrected plan is dry-run again; one that makes the error larger is not kept. The dry runs
-  // leave the foot moment free, so every foot-moment condition walks the same plan.
-  // A dry run that stops early counts as an infinite error, so it is never kept as "better".
-  gait::GaitParams best = gp;
-  for (int iter = 0; iter <= kZmpCorrectionIterations; ++iter) {
-    PlanCheck check;
-    const std::vector<Eigen::Vector2d> error = dryRun(d->qpos, check);
-    if (iter > 0 && !(check.cop_error_max_m < plan_check_.cop_error_max_m)) {
-      plan_ = std::make_unique<gait::GaitPlan>(best);
-      break;
-    }
-    plan_check_ = check;
-    best = gp;
-    // Nothing to correct by once the dry run stopped or its CoP error is not finite.
-    if (iter == kZmpCorrectionIterations || !std::isfinite(check.cop_error_max_m)) break;
-    gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
-    for (size_t k = 0; k < error.size(); ++k) gp.zmp_offset[k] -= error[k];
-    plan_ = std::make_unique<gait::GaitPlan>(gp);
-  }
-  robot_->update(d->qpos, d->qvel);
-
-  controller_->setFootMomentPolicy(footMomentPolicy(config.control));
-
-  qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
-  qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
-  foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
 }
 
 WalkSession::~WalkSession() = default;
@@ -215,85 +138,6 @@ void WalkSession::fillReference(double t) {
     const Eigen::Vector2d LR = pL - pR;
     ref_.load_share_left = std::clamp((sample_.p_W_zmp - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
   }
-}
-
-std::vector<Eigen::Vector2d> WalkSession::dryRun(const mjtNum* qpos0, PlanCheck& check) {
-  const mjModel* m = world_->model();
-  std::vector<double> q(qpos0, qpos0 + m->nq), v(m->nv, 0.0);
-  Eigen::VectorXd qdd(m->nv);
-  const double dt = config_.sim.timestep, plan_dt = plan_->params().plan_dt;
-  std::vector<Eigen::Vector2d> error;
-  check = PlanCheck{};
-  double error_max = 0.0;
-  const int ticks = static_cast<int>(std::ceil(plan_->duration() / dt));
-  for (int i = 0; i <= ticks; ++i) {
-    const double t = i * dt;
-    robot_->update(q.data(), v.data());
-    fillReference(t);
-    const wbc::ControlResult& res = controller_->compute(ref_);
-    if (res.status != wbc::ControlStatus::Ok) {
-      check.failure = std::string(controlStatusText(res.status)) + " at t = " + std::to_string(t) + " s";
-      return error;
-    }
-    // Sample the predicted whole-body CoP every plan_dt, and how far it lies outside the soles
-    // that the schedule puts on the ground.
-    if (static_cast<double>(error.size()) * plan_dt <= t + 1e-9) {
-      Eigen::Vector3d f = Eigen::Vector3d::Zero(), mo = Eigen::Vector3d::Zero();
-      std::vector<Eigen::Vector2d> corners;
-      for (int foot = 0; foot < 2; ++foot) {
-        const int site = world_->soleSites()[foot];
-        const Eigen::Vector3d p = robot_->p_W_site(site);
-        const Eigen::Vector3d fi = res.wrench_pred[foot].head<3>();
-        f += fi;
-        mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
-        const bool on_ground = sample_.support == gait::Support::Double ||
-                               (foot == 0) == (sample_.support == gait::Support::Left);
-        if (!on_ground) continue;
-        const std::vector<Eigen::Vector2d> c = gait::soleCorners(
-            p.head<2>(), robot_->R_W_site(site).col(0).head<2>(), human_.foot_length_m, human_.foot_width_m);
-        corners.insert(corners.end(), c.begin(), c.end());
-      }
-      const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
-      error.push_back(cop - sample_.p_W_zmp);
-      // A CoP that is not finite (no vertical load) is infinitely wrong, not silently skipped.
-      const double inf = std::numeric_limits<double>::infinity();
-      error_max = cop.allFinite() ? std::max(error_max, error.back().norm()) : inf;
-      const double outside = cop.allFinite() ? gait::distanceOutsideHull(cop, corners) : inf;
-      if (outside > check.cop_outside_max_m) {
-        check.cop_outside_max_m = outside;
-        check.t_outside_max = t;
-        check.support_at_max = sample_.support;
-        check.step_at_max = sample_.step_index;
-      }
-    }
-    controller_->predictAcceleration(ref_.support, res.tau, qdd);
-    for (int j = 0; j < m->nv; ++j) v[j] += dt * qdd[j];
-    mj_integratePos(m, q.data(), v.data(), dt);
-  }
-  check.cop_error_max_m = error_max;
-  return error;
-}
-
-std::string WalkSession::planInfeasibility() const {
-  const PlanCheck& c = plan_check_;
-  const gait::GaitParams& g = plan_->params();
-  char what[200];
-  std::snprintf(what, sizeof what, "steps of %.3f m every %.3f s (gait.step_length, gait.half_period)", g.step_length,
-                g.half_period);
-  if (!c.failure.empty()) {
-    return std::string("the plan cannot be walked: with ") + what + " the controller's dry run of it stopped: " +
-           c.failure + ". Choose shorter steps or a longer half period, or pass --force to walk it anyway";
-  }
-  if (c.cop_outside_max_m <= kPlanCopTolerance) return "";
-  char msg[600];
-  std::snprintf(msg, sizeof msg,
-                "the plan cannot be walked: %s need a centre of pressure %.3f m outside the %s at t = %.3f s "
-                "(step %d; the dry run of the plan, ideal contacts); allowed: %.3f m. Choose shorter steps or a longer "
-                "half period, or pass --force to walk it anyway",
-                what, c.cop_outside_max_m,
-                c.support_at_max == gait::Support::Double ? "two soles' support polygon" : "stance sole",
-                c.t_outside_max, c.step_at_max, kPlanCopTolerance);
-  return msg;
 }
 
 SessionStatus WalkSession::tick() {

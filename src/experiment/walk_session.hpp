@@ -1,16 +1,16 @@
-// One walk: the model built from the config, the world, the gait plan and the controller, stepped
-// tick by tick. Each tick produces a TickRecord (the quantities a log row holds). The session
-// owns everything; tick() does not allocate.
+// One walk: the model built from the config, the world, the gait plan (planned by walk_plan.hpp)
+// and the controller, stepped tick by tick. Each tick produces a TickRecord (the quantities a log
+// row holds). The session owns everything; tick() does not allocate.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "experiment/config.hpp"
+#include "experiment/walk_plan.hpp"
 #include "gait/gait_plan.hpp"
 #include "model/human_model.hpp"
 #include "robot/robot_view.hpp"
@@ -53,22 +53,6 @@ struct TickRecord {
   const wbc::ControlResult* control = nullptr;
 };
 
-// What the last dry run of the plan predicts (the controller on its own model along the plan,
-// ideal contacts, foot moment free): how closely the whole-body centre of pressure follows the
-// reference ZMP, and whether the feet can carry it.
-struct PlanCheck {
-  // Largest |predicted CoP − reference ZMP|, m; ∞ when the dry run did not reach the plan's end.
-  double cop_error_max_m = std::numeric_limits<double>::infinity();
-  // Largest distance of the predicted CoP outside the support polygon (the soles' convex hull), m.
-  double cop_outside_max_m = 0.0;
-  // Where that largest distance is: time (s), contact schedule and step index.
-  double t_outside_max = 0.0;
-  gait::Support support_at_max = gait::Support::Double;
-  int step_at_max = 0;
-  // Empty when the dry run reached the plan's end; else why the controller stopped there.
-  std::string failure;
-};
-
 // A walk in progress.
 class WalkSession {
  public:
@@ -96,7 +80,7 @@ class WalkSession {
   // The parts, for viewers, tests and reports.
   const Config& config() const { return config_; }
   const model::HumanModel& human() const { return human_; }
-  const gait::GaitPlan& plan() const { return *plan_; }
+  const gait::GaitPlan& plan() const { return *walk_plan_; }
   sim::World& world() { return *world_; }
   wbc::WholeBodyController& controller() { return *controller_; }
   const robot::RobotView& robot() const { return *robot_; }
@@ -104,9 +88,7 @@ class WalkSession {
   const PlanCheck& planCheck() const { return plan_check_; }
   // Empty if the feet can carry the plan (the dry run finished and its CoP stays within
   // kPlanCopTolerance of the support polygon); else what makes it infeasible, in words.
-  std::string planInfeasibility() const;
-  // Distance the dry run's CoP may lie outside the support polygon for a plan to be walked, m.
-  static constexpr double kPlanCopTolerance = 0.01;
+  std::string planInfeasibility() const { return experiment::planInfeasibility(plan_check_, walk_plan_->params()); }
   // Simulated time reached, s: the time of the last tick that stepped, or of the tick that failed.
   double simTime() const { return sim_time_; }
   // Horizontal COM at the start, m.
@@ -115,21 +97,23 @@ class WalkSession {
  private:
   // Samples the plan at t into sample_ and the controller reference ref_.
   void fillReference(double t);
-  // Runs the controller along the plan on its own model (ideal contacts, state integrated from
-  // qpos0 at rest). Returns, every plan_dt, predicted whole-body CoP − reference ZMP (W, m), and
-  // fills `check` (a run that stops early has an infinite CoP error).
-  std::vector<Eigen::Vector2d> dryRun(const mjtNum* qpos0, PlanCheck& check);
+  // Checks perturb.time against the walk's end and sets the push's body and force (perturb.*);
+  // throws ConfigError.
+  void setUpPush(const mjModel* m);
+  // Builds the controller for the standing pose in `d` and its upright orientation targets.
+  void buildController(const mjModel* m, const mjData* d);
 
   // Distance from their range limits the posture level keeps the arm joints at, rad.
   static constexpr double kArmRangeMargin = 0.25;
-  // Dry-run passes that refine the planned ZMP.
-  static constexpr int kZmpCorrectionIterations = 3;
 
   Config config_;
   model::HumanModel human_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<robot::RobotView> robot_;
-  std::unique_ptr<gait::GaitPlan> plan_;
+  // The plan being walked.
+  std::unique_ptr<gait::GaitPlan> walk_plan_;
+  // The plan fillReference samples: walk_plan_, or a candidate while planning dry-runs it.
+  const gait::GaitPlan* plan_ = nullptr;
   std::unique_ptr<wbc::WholeBodyController> controller_;
   wbc::TaskReference ref_;
   gait::GaitSample sample_;
@@ -140,8 +124,6 @@ class WalkSession {
   double z_pelvis_ref_ = 0.0;
   PlanCheck plan_check_;
   double sim_time_ = 0.0;
-  // Standing COM height, m (the ZMP's cart-table height).
-  double com_height_ = 0.0;
   int steps_completed_ = 0;
   Eigen::Vector2d com_start_ = Eigen::Vector2d::Zero();
   // The push (perturb.*): body it acts on (-1: none) and its force, W, N.

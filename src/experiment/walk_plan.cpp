@@ -1,0 +1,204 @@
+// Planning a walk: standing pose, gait parameters, the dry run and the multibody ZMP correction.
+#include "experiment/walk_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "experiment/standing_pose.hpp"
+#include "gait/support_polygon.hpp"
+
+namespace armswing::experiment {
+
+namespace {
+
+// Dry-run passes that refine the planned ZMP.
+constexpr int kZmpCorrectionIterations = 3;
+
+// Swing-leg ZMP gain (s²). The swing leg, accelerating with its sole, shifts the whole-body ZMP
+// by −Σ m_i δz_i ẍ_i/(M g) + L̇_y/(M g). Modelled as a rigid leg pivoting about the hip: its COM
+// moves with the fraction f = |hip→leg COM|/|hip→sole| of the sole's acceleration a at depth
+// δz below the whole-body COM, and it spins at α = a/|hip→sole| with pitch inertia I about its
+// own COM. Per unit sole acceleration: (m_leg f δz + I/|hip→sole|)/(M g).
+double swingZmpGain(const mjModel* m, const mjData* d) {
+  const int thigh = mj_name2id(m, mjOBJ_BODY, "thigh_l");
+  const int sole = mj_name2id(m, mjOBJ_SITE, armswing::model::names::kSoleSiteL);
+  const Eigen::Vector3d p_hip = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * thigh);
+  const Eigen::Vector3d p_leg = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * thigh);
+  const Eigen::Vector3d p_sole = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * sole);
+  const Eigen::Vector3d p_com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com);
+  const double leg_length = (p_sole - p_hip).norm();
+  const double f = (p_leg - p_hip).norm() / leg_length;
+  // Pitch (W y) inertia of the leg's bodies about the leg COM.
+  double I_yy = 0.0;
+  for (int b = thigh; b < m->nbody && (b == thigh || m->body_parentid[b] >= thigh); ++b) {
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d->ximat + 9 * b);
+    const Eigen::Vector3d I_principal = Eigen::Map<const Eigen::Vector3d>(m->body_inertia + 3 * b);
+    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b) - p_leg;
+    I_yy += (R * I_principal.asDiagonal() * R.transpose())(1, 1) + m->body_mass[b] * (r.x() * r.x() + r.z() * r.z());
+  }
+  const double m_leg = m->body_subtreemass[thigh];
+  return (m_leg * f * (p_com.z() - p_leg.z()) + I_yy / leg_length) /
+         (m->body_subtreemass[0] * -m->opt.gravity[2]);
+}
+
+// Runs the controller along `plan` on its own model (ideal contacts, state integrated from
+// qpos0 at rest). Returns, every plan_dt, predicted whole-body CoP − reference ZMP (W, m), and
+// fills `check` (a run that stops early has an infinite CoP error).
+std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qpos0, const DryRunRig& rig,
+                                    PlanCheck& check) {
+  const mjModel* m = rig.m;
+  std::vector<double> q(qpos0, qpos0 + m->nq), v(m->nv, 0.0);
+  Eigen::VectorXd qdd(m->nv);
+  const double dt = rig.timestep_s, plan_dt = plan.params().plan_dt;
+  std::vector<Eigen::Vector2d> error;
+  check = PlanCheck{};
+  double error_max = 0.0;
+  const int ticks = static_cast<int>(std::ceil(plan.duration() / dt));
+  for (int i = 0; i <= ticks; ++i) {
+    const double t = i * dt;
+    rig.robot.update(q.data(), v.data());
+    const gait::GaitSample& sample = rig.fill(plan, t);
+    const wbc::ControlResult& res = rig.controller.compute(rig.reference);
+    if (res.status != wbc::ControlStatus::Ok) {
+      check.failure = std::string(controlStatusText(res.status)) + " at t = " + std::to_string(t) + " s";
+      return error;
+    }
+    // Sample the predicted whole-body CoP every plan_dt, and how far it lies outside the soles
+    // that the schedule puts on the ground.
+    if (static_cast<double>(error.size()) * plan_dt <= t + 1e-9) {
+      Eigen::Vector3d f = Eigen::Vector3d::Zero(), mo = Eigen::Vector3d::Zero();
+      std::vector<Eigen::Vector2d> corners;
+      for (int foot = 0; foot < 2; ++foot) {
+        const int site = rig.sole_sites[foot];
+        const Eigen::Vector3d p = rig.robot.p_W_site(site);
+        const Eigen::Vector3d fi = res.wrench_pred[foot].head<3>();
+        f += fi;
+        mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
+        const bool on_ground = sample.support == gait::Support::Double ||
+                               (foot == 0) == (sample.support == gait::Support::Left);
+        if (!on_ground) continue;
+        const std::vector<Eigen::Vector2d> c = gait::soleCorners(
+            p.head<2>(), rig.robot.R_W_site(site).col(0).head<2>(), rig.foot_length_m, rig.foot_width_m);
+        corners.insert(corners.end(), c.begin(), c.end());
+      }
+      const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
+      error.push_back(cop - sample.p_W_zmp);
+      // A CoP that is not finite (no vertical load) is infinitely wrong, not silently skipped.
+      const double inf = std::numeric_limits<double>::infinity();
+      error_max = cop.allFinite() ? std::max(error_max, error.back().norm()) : inf;
+      const double outside = cop.allFinite() ? gait::distanceOutsideHull(cop, corners) : inf;
+      if (outside > check.cop_outside_max_m) {
+        check.cop_outside_max_m = outside;
+        check.t_outside_max = t;
+        check.support_at_max = sample.support;
+        check.step_at_max = sample.step_index;
+      }
+    }
+    rig.controller.predictAcceleration(rig.reference.support, res.tau, qdd);
+    for (int j = 0; j < m->nv; ++j) v[j] += dt * qdd[j];
+    mj_integratePos(m, q.data(), v.data(), dt);
+  }
+  check.cop_error_max_m = error_max;
+  return error;
+}
+
+}  // namespace
+
+double pelvisLeadAtToeOff(GaitType type) { return type == GaitType::Static ? 1.0 : 0.75; }
+
+double standForWalk(const Config& config, const model::HumanModel& human, const mjModel* m,
+                    mjData* d) {
+  // Quiet standing: feet at ±width/2, knees bent to the configured leg extension, and low enough
+  // that the rear knee keeps 3% of its length in reserve at toe-off, when the pelvis is a step
+  // length (static: the COM is over the front foot) or about 0.75 of one (dynamic: it lags)
+  // ahead of the rear foot.
+  const double reach = 0.97 * human.leg_length_m;
+  const double half_step = pelvisLeadAtToeOff(config.gait.type) * config.gait.step_length;
+  const double z_pelvis = human.ankle_height_m + std::min(config.gait.leg_extension * human.leg_length_m,
+                                                          std::sqrt(reach * reach - half_step * half_step));
+  StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
+                        Eigen::Vector3d(0, -0.5 * config.gait.step_width, 0), z_pelvis};
+  for (int i = 0; i < m->nu; ++i) d->qpos[robot::kBaseQposDim + i] = human.joints[i].nominal_rad;
+  const double residual = solveStandingPose(m, d, target);
+  if (residual > 1e-6) {
+    throw ConfigError("gait.leg_extension: value '" + std::to_string(config.gait.leg_extension) +
+                      "' gives no standing pose with feet " + std::to_string(config.gait.step_width) +
+                      " m apart (residual " + std::to_string(residual) + "); allowed: a smaller extension or width");
+  }
+  mju_zero(d->qvel, m->nv);
+  mj_forward(m, d);
+  return z_pelvis;
+}
+
+gait::GaitParams gaitParams(const Config::Gait& gait, const mjModel* m, const mjData* d,
+                            const robot::RobotView& robot, const std::array<int, 2>& sole_sites) {
+  // The keys' fields (and the plan's own defaults for the rest) as the config holds them.
+  gait::GaitParams g = gait;
+  const Eigen::Vector3d p_com = robot.p_W_com();
+  g.com_height = p_com.z();
+  g.gravity_mps2 = -m->opt.gravity[2];
+  g.p_W_soleL0 = robot.p_W_site(sole_sites[0]);
+  g.p_W_soleR0 = robot.p_W_site(sole_sites[1]);
+  g.p_W_com0 = p_com.head<2>();
+  g.swing_zmp_gain = swingZmpGain(m, d);
+  return g;
+}
+
+CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* qpos0,
+                          const DryRunRig& rig) {
+  // The dry runs leave the foot moment free, so every foot-moment condition walks the same plan.
+  // A dry run that stops early counts as an infinite error, so it is never kept as "better".
+  CorrectedPlan out{std::move(first), PlanCheck{}};
+  gait::GaitParams gp = out.plan->params();
+  gait::GaitParams best = gp;
+  for (int iter = 0; iter <= kZmpCorrectionIterations; ++iter) {
+    PlanCheck check;
+    const std::vector<Eigen::Vector2d> error = dryRun(*out.plan, qpos0, rig, check);
+    if (iter > 0 && !(check.cop_error_max_m < out.check.cop_error_max_m)) {
+      out.plan = std::make_unique<gait::GaitPlan>(best);
+      break;
+    }
+    out.check = check;
+    best = gp;
+    // Nothing to correct by once the dry run stopped or its CoP error is not finite.
+    if (iter == kZmpCorrectionIterations || !std::isfinite(check.cop_error_max_m)) break;
+    gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
+    for (size_t k = 0; k < error.size(); ++k) gp.zmp_offset[k] -= error[k];
+    out.plan = std::make_unique<gait::GaitPlan>(gp);
+  }
+  return out;
+}
+
+std::string planInfeasibility(const PlanCheck& c, const gait::GaitParams& g) {
+  char what[200];
+  std::snprintf(what, sizeof what, "steps of %.3f m every %.3f s (gait.step_length, gait.half_period)", g.step_length,
+                g.half_period);
+  if (!c.failure.empty()) {
+    return std::string("the plan cannot be walked: with ") + what + " the controller's dry run of it stopped: " +
+           c.failure + ". Choose shorter steps or a longer half period, or pass --force to walk it anyway";
+  }
+  if (c.cop_outside_max_m <= kPlanCopTolerance) return "";
+  char msg[600];
+  std::snprintf(msg, sizeof msg,
+                "the plan cannot be walked: %s need a centre of pressure %.3f m outside the %s at t = %.3f s "
+                "(step %d; the dry run of the plan, ideal contacts); allowed: %.3f m. Choose shorter steps or a longer "
+                "half period, or pass --force to walk it anyway",
+                what, c.cop_outside_max_m,
+                c.support_at_max == gait::Support::Double ? "two soles' support polygon" : "stance sole",
+                c.t_outside_max, c.step_at_max, kPlanCopTolerance);
+  return msg;
+}
+
+const char* controlStatusText(wbc::ControlStatus s) {
+  switch (s) {
+    case wbc::ControlStatus::Ok: return "ok";
+    case wbc::ControlStatus::SingularContact: return "singular contact space (Λ_c or Φ)";
+    case wbc::ControlStatus::SingularTask: return "singular task inertia (Λ*)";
+    case wbc::ControlStatus::NonFinite: return "non-finite torque";
+  }
+  return "unknown controller status";
+}
+
+}  // namespace armswing::experiment
