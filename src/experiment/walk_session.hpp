@@ -7,7 +7,6 @@
 #include <array>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "experiment/config.hpp"
 #include "experiment/walk_plan.hpp"

@@ -119,6 +119,8 @@ class Viewer {
   void advance(double wall_dt_s);
   // Draws the scene, the plots and the overlays into the back buffer.
   void draw();
+  // Draws the banner over the scene (`scene_rect`, window `height` px): planning, or how the walk ended.
+  void drawBanner(const mjrRect& scene_rect, int height, SessionStatus status);
   // Saves the screenshots that are due; true when none is left to take.
   bool takeDueScreenshots();
   // Simulation time of the walk on screen, s (0 before the first).
@@ -434,7 +436,10 @@ void Viewer::draw() {
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, scene_rect, "H", "help", &context_);
   }
 
-  // Banners: planning, or how the walk ended.
+  drawBanner(scene_rect, height, status);
+}
+
+void Viewer::drawBanner(const mjrRect& scene_rect, int height, SessionStatus status) {
   const int banner_w = std::min(scene_rect.width - 40, 900);
   const int line_h = 2 * context_.charHeight;
   const int bx = (scene_rect.width - banner_w) / 2;
