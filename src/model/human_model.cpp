@@ -203,22 +203,26 @@ std::vector<JointSpec> jointSpecs(double torque_scale) {
   return out;
 }
 
-}  // namespace
+// The body's dimensions (m, world z at the zero pose), inertials (body frames) and geom radii (m).
+struct BodyDims {
+  double height_m, mass_kg;
+  // Segment lengths.
+  double len_head_m, len_lower_trunk_m, len_upper_arm_m, len_forearm_m, len_hand_m;
+  double len_thigh_m, len_shank_m, len_foot_m;
+  // Sole to ankle joint centre; hip and shoulder joint spacing; foot box width.
+  double ankle_height_m, hip_width_m, shoulder_width_m, foot_width_m;
+  // Vertical stack: mid hip joint centre (pelvis origin), lumbar joint (torso origin), shoulder
+  // joints (suprasternale), neck joint (C7).
+  double z_hip_m, z_omph_m, z_supra_m, z_neck_m;
+  // Vertex above the neck joint.
+  double head_top_m;
+  Inertial pelvis, torso, head, upper_arm, forearm, hand, thigh, shank, foot;
+  double r_pelvis_m, r_torso_m, r_shoulders_m, r_head_m;
+  double r_upper_arm_m, r_forearm_m, r_hand_m, r_thigh_m, r_shank_m;
+};
 
-// "male" / "female".
-std::string_view toString(Sex sex) { return sex == Sex::Male ? "male" : "female"; }
-
-// "male" / "female" -> Sex; throws std::invalid_argument otherwise.
-Sex sexFromString(std::string_view s) {
-  if (s == "male") return Sex::Male;
-  if (s == "female") return Sex::Female;
-  throw std::invalid_argument("sex = '" + std::string(s) + "' must be 'male' or 'female'");
-}
-
-// Builds the MJCF and the numbers describing it.
-HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv_path) {
-  checkRange("height_m", body.height_m, 1.0, 2.5, "m");
-  checkRange("mass_kg", body.mass_kg, 20.0, 200.0, "kg");
+// Dimensions and inertials of a subject from de Leva's rows, scaled by stature and mass.
+BodyDims bodyDims(const BodyParams& body, const std::string& deleva_csv_path) {
   const auto rows = readDeLeva(deleva_csv_path, body.sex);
   const auto R = [&](const char* seg) -> const DeLevaRow& { return row(rows, seg, deleva_csv_path); };
   const DeLevaRow &head = R("head"), &head_c7 = R("head_c7"), &upper_trunk = R("upper_trunk"),
@@ -226,7 +230,10 @@ HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv
                   &forearm = R("forearm"), &hand = R("hand"), &thigh = R("thigh"), &shank = R("shank_ajc"),
                   &foot = R("foot");
 
+  BodyDims d;
   const double H = body.height_m, M = body.mass_kg;
+  d.height_m = H;
+  d.mass_kg = M;
   const double s = H / (body.sex == Sex::Male ? kRefHeightMale : kRefHeightFemale);
 
   // Masses: fractions normalized over the segments used so they sum to the body mass.
@@ -241,29 +248,31 @@ HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv
   const double L_ua = upper_arm.length_m * s, L_fa = forearm.length_m * s, L_hand = hand.length_m * s;
   const double L_th = thigh.length_m * s, L_sh = shank.length_m * s, L_foot = foot.length_m * s;
   const double h_ankle = kAnkleHeightPerHeight * H;
-  const double hip_w = kHipWidthPerHeight * H, sh_w = kShoulderWidthPerHeight * H;
-  const double W_foot = kFootWidthPerLength * L_foot;
+  d.len_head_m = L_head; d.len_lower_trunk_m = L_lt; d.len_upper_arm_m = L_ua; d.len_forearm_m = L_fa;
+  d.len_hand_m = L_hand; d.len_thigh_m = L_th; d.len_shank_m = L_sh; d.len_foot_m = L_foot;
+  d.ankle_height_m = h_ankle;
+  d.hip_width_m = kHipWidthPerHeight * H; d.shoulder_width_m = kShoulderWidthPerHeight * H;
+  d.foot_width_m = kFootWidthPerLength * L_foot;
 
   // Vertical stack (world z at the zero pose).
-  const double z_hip = h_ankle + L_sh + L_th;    // pelvis origin = mid hip joint centre
-  const double z_omph = z_hip + L_lt;            // lumbar joint = torso origin
-  const double z_supra = z_omph + L_mt + L_ut;   // suprasternale: shoulder joint height
-  const double z_neck = std::max(z_supra, H - L_head_c7);  // neck joint at C7 height
+  d.z_hip_m = h_ankle + L_sh + L_th;
+  d.z_omph_m = d.z_hip_m + L_lt;
+  d.z_supra_m = d.z_omph_m + L_mt + L_ut;
+  d.z_neck_m = std::max(d.z_supra_m, H - L_head_c7);
   const double z_vertex = H;
 
   // Inertials in body frames (de Leva com_frac measured from the first named endpoint).
-  const Inertial in_pelvis = verticalSegment(mass(lower_trunk), L_lt, L_lt * (1 - lower_trunk.com_frac), lower_trunk);
-  const Inertial in_torso =
-      combineOnZ(verticalSegment(mass(mid_trunk), L_mt, L_mt * (1 - mid_trunk.com_frac), mid_trunk),
-                 verticalSegment(mass(upper_trunk), L_ut, L_mt + L_ut * (1 - upper_trunk.com_frac), upper_trunk));
-  const double head_top = z_vertex - z_neck;
-  const Inertial in_head = verticalSegment(mass(head), L_head, head_top - head.com_frac * L_head, head);
-  const Inertial in_ua = verticalSegment(mass(upper_arm), L_ua, -upper_arm.com_frac * L_ua, upper_arm);
-  const Inertial in_fa = verticalSegment(mass(forearm), L_fa, -forearm.com_frac * L_fa, forearm);
-  const Inertial in_hand = verticalSegment(mass(hand), L_hand, -hand.com_frac * L_hand, hand);
-  const Inertial in_thigh = verticalSegment(mass(thigh), L_th, -thigh.com_frac * L_th, thigh);
-  const Inertial in_shank = verticalSegment(mass(shank), L_sh, -shank.com_frac * L_sh, shank);
-  Inertial in_foot;  // long axis along x: r_long -> x, r_trans -> y, r_sag -> z
+  d.pelvis = verticalSegment(mass(lower_trunk), L_lt, L_lt * (1 - lower_trunk.com_frac), lower_trunk);
+  d.torso = combineOnZ(verticalSegment(mass(mid_trunk), L_mt, L_mt * (1 - mid_trunk.com_frac), mid_trunk),
+                       verticalSegment(mass(upper_trunk), L_ut, L_mt + L_ut * (1 - upper_trunk.com_frac), upper_trunk));
+  d.head_top_m = z_vertex - d.z_neck_m;
+  d.head = verticalSegment(mass(head), L_head, d.head_top_m - head.com_frac * L_head, head);
+  d.upper_arm = verticalSegment(mass(upper_arm), L_ua, -upper_arm.com_frac * L_ua, upper_arm);
+  d.forearm = verticalSegment(mass(forearm), L_fa, -forearm.com_frac * L_fa, forearm);
+  d.hand = verticalSegment(mass(hand), L_hand, -hand.com_frac * L_hand, hand);
+  d.thigh = verticalSegment(mass(thigh), L_th, -thigh.com_frac * L_th, thigh);
+  d.shank = verticalSegment(mass(shank), L_sh, -shank.com_frac * L_sh, shank);
+  Inertial& in_foot = d.foot;  // long axis along x: r_long -> x, r_trans -> y, r_sag -> z
   in_foot.mass = mass(foot);
   in_foot.pos[0] = (foot.com_frac - kAnkleFromHeel) * L_foot;
   in_foot.pos[2] = -h_ankle / 2;
@@ -273,74 +282,23 @@ HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv
 
   // Geom radii of the 1.75 m reference, scaled by stature.
   const double g = H / 1.75;
-  const double r_pelvis = 0.08 * g, r_torso = 0.11 * g, r_shoulders = 0.05 * g, r_head = L_head / 2;
-  const double r_ua = 0.04 * g, r_fa = 0.033 * g, r_hand = 0.03 * g, r_th = 0.06 * g, r_sh = 0.045 * g;
+  d.r_pelvis_m = 0.08 * g; d.r_torso_m = 0.11 * g; d.r_shoulders_m = 0.05 * g; d.r_head_m = L_head / 2;
+  d.r_upper_arm_m = 0.04 * g; d.r_forearm_m = 0.033 * g; d.r_hand_m = 0.03 * g;
+  d.r_thigh_m = 0.06 * g; d.r_shank_m = 0.045 * g;
+  return d;
+}
 
-  HumanModel hm;
-  hm.joints = jointSpecs((M / kTorqueRefMass) * (H / kTorqueRefHeight));
-  const auto J = [&](const std::string& name) -> const JointSpec& {
-    for (const auto& j : hm.joints)
-      if (j.name == name) return j;
-    throw std::logic_error("no joint " + name);
-  };
+// The joint named `name` among `joints`; throws std::logic_error if there is none.
+const JointSpec& jointNamed(const std::vector<JointSpec>& joints, const std::string& name) {
+  for (const auto& j : joints)
+    if (j.name == name) return j;
+  throw std::logic_error("no joint " + name);
+}
 
-  std::ostringstream x;
-  // One leg: thigh, shank, foot; side = +1 left, -1 right.
-  const auto leg = [&](const std::string& sd, double side, const char* ind) {
-    x << ind << "<body name=\"thigh" << sd << "\" pos=\"" << v3(0, side * hip_w / 2, 0) << "\">\n"
-      << ind << "  " << inertialXml(in_thigh) << "\n"
-      << ind << "  " << hingeXml(J("hip_flex" + sd), 0, -1, 0) << "\n"
-      << ind << "  " << hingeXml(J("hip_add" + sd), -side, 0, 0) << "\n"
-      << ind << "  " << hingeXml(J("hip_rot" + sd), 0, 0, -side) << "\n"
-      << ind << "  <geom name=\"thigh" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_th)
-      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_th) << "\"/>\n"
-      << ind << "  <body name=\"shank" << sd << "\" pos=\"" << v3(0, 0, -L_th) << "\">\n"
-      << ind << "    " << inertialXml(in_shank) << "\n"
-      << ind << "    " << hingeXml(J("knee" + sd), 0, 1, 0) << "\n"
-      << ind << "    <geom name=\"shank" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_sh)
-      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -(L_sh - r_sh)) << "\"/>\n"
-      << ind << "    <body name=\"foot" << sd << "\" pos=\"" << v3(0, 0, -L_sh) << "\">\n"
-      << ind << "      " << inertialXml(in_foot) << "\n"
-      << ind << "      " << hingeXml(J("ankle_flex" + sd), 0, -1, 0) << "\n"
-      << ind << "      " << hingeXml(J("ankle_inv" + sd), -side, 0, 0) << "\n"
-      << ind << "      <geom name=\"foot" << sd << "_geom\" type=\"box\" size=\""
-      << v3(L_foot / 2, W_foot / 2, h_ankle / 2) << "\" pos=\""
-      << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle / 2) << "\" rgba=\"0.3 0.3 0.35 1\"/>\n"
-      << ind << "      <site name=\"sole" << sd << "\" pos=\"" << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle)
-      << "\" size=\"0.01\"/>\n"
-      << ind << "      <site name=\"heel" << sd << "\" pos=\"" << v3(-kAnkleFromHeel * L_foot, 0, -h_ankle)
-      << "\" size=\"0.008\"/>\n"
-      << ind << "      <site name=\"toe" << sd << "\" pos=\"" << v3((1.0 - kAnkleFromHeel) * L_foot, 0, -h_ankle)
-      << "\" size=\"0.008\"/>\n"
-      << ind << "    </body>\n"
-      << ind << "  </body>\n"
-      << ind << "</body>\n";
-  };
-  // One arm: upper arm, forearm, hand (welded); side = +1 left, -1 right.
-  const auto arm = [&](const std::string& sd, double side, const char* ind) {
-    x << ind << "<body name=\"upper_arm" << sd << "\" pos=\"" << v3(0, side * sh_w / 2, z_supra - z_omph) << "\">\n"
-      << ind << "  " << inertialXml(in_ua) << "\n"
-      << ind << "  " << hingeXml(J("shoulder_flex" + sd), 0, -1, 0) << "\n"
-      << ind << "  " << hingeXml(J("shoulder_add" + sd), -side, 0, 0) << "\n"
-      << ind << "  " << hingeXml(J("shoulder_rot" + sd), 0, 0, -side) << "\n"
-      << ind << "  <geom name=\"upper_arm" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_ua)
-      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_ua) << "\"/>\n"
-      << ind << "  <body name=\"forearm" << sd << "\" pos=\"" << v3(0, 0, -L_ua) << "\">\n"
-      << ind << "    " << inertialXml(in_fa) << "\n"
-      << ind << "    " << hingeXml(J("elbow" + sd), 0, -1, 0) << "\n"
-      << ind << "    <geom name=\"forearm" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_fa)
-      << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_fa) << "\"/>\n"
-      << ind << "    <body name=\"hand" << sd << "\" pos=\"" << v3(0, 0, -L_fa) << "\">\n"
-      << ind << "      " << inertialXml(in_hand) << "\n"
-      << ind << "      <geom name=\"hand" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_hand)
-      << "\" fromto=\"" << v3(0, 0, -r_hand) << " " << v3(0, 0, -L_hand) << "\"/>\n"
-      << ind << "    </body>\n"
-      << ind << "  </body>\n"
-      << ind << "</body>\n";
-  };
-
+// The document's opening up to the floor geoms: compiler, options, defaults, light and floors.
+void writeHeaderAndFloor(std::ostream& x, Sex sex, const BodyDims& d) {
   x << "<mujoco model=\"armswing_human\">\n"
-    << "  <!-- " << toString(body.sex) << ", height " << num(H) << " m, mass " << num(M)
+    << "  <!-- " << toString(sex) << ", height " << num(d.height_m) << " m, mass " << num(d.mass_kg)
     << " kg; de Leva 1996 segments. x forward, y left, z up. -->\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "  <option timestep=\"0.001\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
@@ -363,16 +321,79 @@ HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv
     << "    <geom name=\"floor_patch\" type=\"box\" size=\"1 50 0.05\" pos=\"0 0 -100\""
     << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.75 0.6 0.45 1\"/>\n"
     << "    <geom name=\"floor_after\" type=\"box\" size=\"1 50 0.05\" pos=\"0 0 -100\""
-    << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.6 0.7 0.6 1\"/>\n"
-    << "    <body name=\"pelvis\" pos=\"" << v3(0, 0, z_hip) << "\">\n"
-    << "      <freejoint name=\"root\"/>\n"
-    << "      " << inertialXml(in_pelvis) << "\n"
-    << "      <geom name=\"pelvis_geom\" type=\"capsule\" size=\"" << num(r_pelvis) << "\" fromto=\""
-    << v3(0, hip_w / 2, L_lt * 0.4) << " " << v3(0, -hip_w / 2, L_lt * 0.4) << "\"/>\n";
-  leg("_l", +1, "      ");
-  leg("_r", -1, "      ");
-  x << "      <body name=\"torso\" pos=\"" << v3(0, 0, L_lt) << "\">\n"
-    << "        " << inertialXml(in_torso) << "\n"
+    << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.6 0.7 0.6 1\"/>\n";
+}
+
+// One leg, a child of the pelvis: thigh, shank, foot with its sites; side = +1 left, -1 right.
+void writeLeg(std::ostream& x, const BodyDims& d, const std::vector<JointSpec>& joints, const std::string& sd,
+              double side, const char* ind) {
+  const auto J = [&](const std::string& name) -> const JointSpec& { return jointNamed(joints, name); };
+  const double L_th = d.len_thigh_m, L_sh = d.len_shank_m, L_foot = d.len_foot_m, h_ankle = d.ankle_height_m;
+  x << ind << "<body name=\"thigh" << sd << "\" pos=\"" << v3(0, side * d.hip_width_m / 2, 0) << "\">\n"
+    << ind << "  " << inertialXml(d.thigh) << "\n"
+    << ind << "  " << hingeXml(J("hip_flex" + sd), 0, -1, 0) << "\n"
+    << ind << "  " << hingeXml(J("hip_add" + sd), -side, 0, 0) << "\n"
+    << ind << "  " << hingeXml(J("hip_rot" + sd), 0, 0, -side) << "\n"
+    << ind << "  <geom name=\"thigh" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_thigh_m)
+    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_th) << "\"/>\n"
+    << ind << "  <body name=\"shank" << sd << "\" pos=\"" << v3(0, 0, -L_th) << "\">\n"
+    << ind << "    " << inertialXml(d.shank) << "\n"
+    << ind << "    " << hingeXml(J("knee" + sd), 0, 1, 0) << "\n"
+    << ind << "    <geom name=\"shank" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_shank_m)
+    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -(L_sh - d.r_shank_m)) << "\"/>\n"
+    << ind << "    <body name=\"foot" << sd << "\" pos=\"" << v3(0, 0, -L_sh) << "\">\n"
+    << ind << "      " << inertialXml(d.foot) << "\n"
+    << ind << "      " << hingeXml(J("ankle_flex" + sd), 0, -1, 0) << "\n"
+    << ind << "      " << hingeXml(J("ankle_inv" + sd), -side, 0, 0) << "\n"
+    << ind << "      <geom name=\"foot" << sd << "_geom\" type=\"box\" size=\""
+    << v3(L_foot / 2, d.foot_width_m / 2, h_ankle / 2) << "\" pos=\""
+    << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle / 2) << "\" rgba=\"0.3 0.3 0.35 1\"/>\n"
+    << ind << "      <site name=\"sole" << sd << "\" pos=\"" << v3((0.5 - kAnkleFromHeel) * L_foot, 0, -h_ankle)
+    << "\" size=\"0.01\"/>\n"
+    << ind << "      <site name=\"heel" << sd << "\" pos=\"" << v3(-kAnkleFromHeel * L_foot, 0, -h_ankle)
+    << "\" size=\"0.008\"/>\n"
+    << ind << "      <site name=\"toe" << sd << "\" pos=\"" << v3((1.0 - kAnkleFromHeel) * L_foot, 0, -h_ankle)
+    << "\" size=\"0.008\"/>\n"
+    << ind << "    </body>\n"
+    << ind << "  </body>\n"
+    << ind << "</body>\n";
+}
+
+// One arm, a child of the torso: upper arm, forearm, hand (welded); side = +1 left, -1 right.
+void writeArm(std::ostream& x, const BodyDims& d, const std::vector<JointSpec>& joints, const std::string& sd,
+              double side, const char* ind) {
+  const auto J = [&](const std::string& name) -> const JointSpec& { return jointNamed(joints, name); };
+  const double L_ua = d.len_upper_arm_m, L_fa = d.len_forearm_m, r_hand = d.r_hand_m;
+  x << ind << "<body name=\"upper_arm" << sd << "\" pos=\""
+    << v3(0, side * d.shoulder_width_m / 2, d.z_supra_m - d.z_omph_m) << "\">\n"
+    << ind << "  " << inertialXml(d.upper_arm) << "\n"
+    << ind << "  " << hingeXml(J("shoulder_flex" + sd), 0, -1, 0) << "\n"
+    << ind << "  " << hingeXml(J("shoulder_add" + sd), -side, 0, 0) << "\n"
+    << ind << "  " << hingeXml(J("shoulder_rot" + sd), 0, 0, -side) << "\n"
+    << ind << "  <geom name=\"upper_arm" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_upper_arm_m)
+    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_ua) << "\"/>\n"
+    << ind << "  <body name=\"forearm" << sd << "\" pos=\"" << v3(0, 0, -L_ua) << "\">\n"
+    << ind << "    " << inertialXml(d.forearm) << "\n"
+    << ind << "    " << hingeXml(J("elbow" + sd), 0, -1, 0) << "\n"
+    << ind << "    <geom name=\"forearm" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_forearm_m)
+    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_fa) << "\"/>\n"
+    << ind << "    <body name=\"hand" << sd << "\" pos=\"" << v3(0, 0, -L_fa) << "\">\n"
+    << ind << "      " << inertialXml(d.hand) << "\n"
+    << ind << "      <geom name=\"hand" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_hand)
+    << "\" fromto=\"" << v3(0, 0, -r_hand) << " " << v3(0, 0, -d.len_hand_m) << "\"/>\n"
+    << ind << "    </body>\n"
+    << ind << "  </body>\n"
+    << ind << "</body>\n";
+}
+
+// The torso's opening (lumbar hinges, trunk and shoulder geoms) and the whole head; the torso
+// body is left open for the arms.
+void writeTorsoAndHead(std::ostream& x, const BodyDims& d, const std::vector<JointSpec>& joints) {
+  const auto J = [&](const std::string& name) -> const JointSpec& { return jointNamed(joints, name); };
+  const double z_supra = d.z_supra_m, z_omph = d.z_omph_m, r_torso = d.r_torso_m, r_shoulders = d.r_shoulders_m;
+  const double sh_w = d.shoulder_width_m;
+  x << "      <body name=\"torso\" pos=\"" << v3(0, 0, d.len_lower_trunk_m) << "\">\n"
+    << "        " << inertialXml(d.torso) << "\n"
     << "        " << hingeXml(J("lumbar_flex"), 0, 1, 0) << "\n"
     << "        " << hingeXml(J("lumbar_bend"), -1, 0, 0) << "\n"
     << "        " << hingeXml(J("lumbar_rot"), 0, 0, 1) << "\n"
@@ -381,34 +402,79 @@ HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv
     << "        <geom name=\"shoulders_geom\" type=\"capsule\" size=\"" << num(r_shoulders) << "\" fromto=\""
     << v3(0, sh_w / 2, z_supra - z_omph - r_shoulders) << " " << v3(0, -sh_w / 2, z_supra - z_omph - r_shoulders)
     << "\"/>\n"
-    << "        <body name=\"head\" pos=\"" << v3(0, 0, z_neck - z_omph) << "\">\n"
-    << "          " << inertialXml(in_head) << "\n"
+    << "        <body name=\"head\" pos=\"" << v3(0, 0, d.z_neck_m - z_omph) << "\">\n"
+    << "          " << inertialXml(d.head) << "\n"
     << "          " << hingeXml(J("neck_flex"), 0, 1, 0) << "\n"
     << "          " << hingeXml(J("neck_bend"), -1, 0, 0) << "\n"
     << "          " << hingeXml(J("neck_rot"), 0, 0, 1) << "\n"
-    << "          <geom name=\"head_geom\" type=\"sphere\" size=\"" << num(r_head) << "\" pos=\""
-    << v3(0, 0, head_top - r_head) << "\"/>\n"
+    << "          <geom name=\"head_geom\" type=\"sphere\" size=\"" << num(d.r_head_m) << "\" pos=\""
+    << v3(0, 0, d.head_top_m - d.r_head_m) << "\"/>\n"
     << "        </body>\n";
-  arm("_l", +1, "        ");
-  arm("_r", -1, "        ");
+}
+
+// The free-floating body tree: pelvis with both legs, torso with head and both arms.
+void writeBodyTree(std::ostream& x, const BodyDims& d, const std::vector<JointSpec>& joints) {
+  const double hip_w = d.hip_width_m, L_lt = d.len_lower_trunk_m;
+  x << "    <body name=\"pelvis\" pos=\"" << v3(0, 0, d.z_hip_m) << "\">\n"
+    << "      <freejoint name=\"root\"/>\n"
+    << "      " << inertialXml(d.pelvis) << "\n"
+    << "      <geom name=\"pelvis_geom\" type=\"capsule\" size=\"" << num(d.r_pelvis_m) << "\" fromto=\""
+    << v3(0, hip_w / 2, L_lt * 0.4) << " " << v3(0, -hip_w / 2, L_lt * 0.4) << "\"/>\n";
+  writeLeg(x, d, joints, "_l", +1, "      ");
+  writeLeg(x, d, joints, "_r", -1, "      ");
+  writeTorsoAndHead(x, d, joints);
+  writeArm(x, d, joints, "_l", +1, "        ");
+  writeArm(x, d, joints, "_r", -1, "        ");
   x << "      </body>\n"
-    << "    </body>\n"
-    << "  </worldbody>\n"
+    << "    </body>\n";
+}
+
+// The worldbody's close, one motor per joint (torque limits, N*m) and the document's close.
+void writeActuatorsAndClose(std::ostream& x, const std::vector<JointSpec>& joints) {
+  x << "  </worldbody>\n"
     << "  <actuator>\n";
-  for (const auto& j : hm.joints)
+  for (const auto& j : joints)
     x << "    <motor name=\"" << j.name << "\" joint=\"" << j.name << "\" ctrlrange=\""
       << num(-j.torque_limit_Nm) << " " << num(j.torque_limit_Nm) << "\"/>\n";
   x << "  </actuator>\n"
     << "</mujoco>\n";
+}
+
+}  // namespace
+
+// "male" / "female".
+std::string_view toString(Sex sex) { return sex == Sex::Male ? "male" : "female"; }
+
+// "male" / "female" -> Sex; throws std::invalid_argument otherwise.
+Sex sexFromString(std::string_view s) {
+  if (s == "male") return Sex::Male;
+  if (s == "female") return Sex::Female;
+  throw std::invalid_argument("sex = '" + std::string(s) + "' must be 'male' or 'female'");
+}
+
+// Builds the MJCF and the numbers describing it.
+HumanModel buildHumanModel(const BodyParams& body, const std::string& deleva_csv_path) {
+  checkRange("height_m", body.height_m, 1.0, 2.5, "m");
+  checkRange("mass_kg", body.mass_kg, 20.0, 200.0, "kg");
+  const BodyDims d = bodyDims(body, deleva_csv_path);
+  const double H = body.height_m, M = body.mass_kg;
+
+  HumanModel hm;
+  hm.joints = jointSpecs((M / kTorqueRefMass) * (H / kTorqueRefHeight));
+  std::ostringstream x;
+  writeHeaderAndFloor(x, body.sex, d);
+  writeBodyTree(x, d, hm.joints);
+  writeActuatorsAndClose(x, hm.joints);
 
   hm.mjcf = x.str();
-  hm.total_mass_kg = in_pelvis.mass + in_torso.mass + in_head.mass +
-                     2 * (in_ua.mass + in_fa.mass + in_hand.mass + in_thigh.mass + in_shank.mass + in_foot.mass);
-  hm.leg_length_m = L_th + L_sh;
-  hm.ankle_height_m = h_ankle;
-  hm.foot_length_m = L_foot;
-  hm.foot_width_m = W_foot;
-  hm.hip_width_m = hip_w;
+  hm.total_mass_kg = d.pelvis.mass + d.torso.mass + d.head.mass +
+                     2 * (d.upper_arm.mass + d.forearm.mass + d.hand.mass + d.thigh.mass + d.shank.mass +
+                          d.foot.mass);
+  hm.leg_length_m = d.len_thigh_m + d.len_shank_m;
+  hm.ankle_height_m = d.ankle_height_m;
+  hm.foot_length_m = d.len_foot_m;
+  hm.foot_width_m = d.foot_width_m;
+  hm.hip_width_m = d.hip_width_m;
   return hm;
 }
 
