@@ -36,8 +36,8 @@ enum class PushDirection { Forward, Back, Left, Right };
 // perturb.body: the body pushed (the model's pelvis, torso or head), at its centre of mass.
 enum class PushBody { Pelvis, Torso, Head };
 
-// arms.task: what the arms are asked to do (wired into the controller elsewhere; today the arms
-// are in no task whatever the value).
+// arms.task: the arm condition of human walking experiments (experiment/arm_condition.hpp): none
+// (the paper's: the arms in no task), bound, anti_normal or carry.
 enum class ArmTask { None, Bound, AntiNormal, Carry };
 
 // A complete, validated run configuration (SI units).
@@ -106,7 +106,7 @@ struct Config {
     double posture_kd = 10.0;
   } control;
 
-  // arms.* keys (parsed and checked here; the controller does not read them yet).
+  // arms.* keys (experiment/arm_condition.hpp turns them into tasks).
   struct Arms {
     // arms.task: none | bound | anti_normal | carry.
     ArmTask task = ArmTask::None;

@@ -109,7 +109,7 @@ std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qp
 
 double pelvisLeadAtToeOff(GaitType type) { return type == GaitType::Static ? 1.0 : 0.75; }
 
-double standForWalk(const Config& config, const model::HumanModel& human, const mjModel* m,
+double standForWalk(const Config& config, const model::HumanModel& human, const ArmCondition& arms, const mjModel* m,
                     mjData* d) {
   // Quiet standing: feet at ±width/2, knees bent to the configured leg extension, and low enough
   // that the rear knee keeps 3% of its length in reserve at toe-off, when the pelvis is a step
@@ -122,6 +122,7 @@ double standForWalk(const Config& config, const model::HumanModel& human, const 
   StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
                         Eigen::Vector3d(0, -0.5 * config.gait.step_width, 0), z_pelvis};
   for (int i = 0; i < m->nu; ++i) d->qpos[robot::kBaseQposDim + i] = human.joints[i].nominal_rad;
+  arms.poseArms(m, d->qpos);
   const double residual = solveStandingPose(m, d, target);
   if (residual > 1e-6) {
     throw ConfigError("gait.leg_extension: value '" + std::to_string(config.gait.leg_extension) +

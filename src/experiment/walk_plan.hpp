@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "experiment/arm_condition.hpp"
 #include "experiment/config.hpp"
 #include "gait/gait_plan.hpp"
 #include "model/human_model.hpp"
@@ -44,10 +45,10 @@ inline constexpr double kPlanCopTolerance = 0.01;
 double pelvisLeadAtToeOff(GaitType type);
 
 // Puts `d` in the quiet-standing pose the walk starts from, at rest (mj_forward done): feet at
-// ±gait.step_width/2, knees bent to gait.leg_extension, and low enough that the rear knee keeps 3%
+// ±gait.step_width/2, arms as the arm condition poses them, knees bent to gait.leg_extension, and low enough that the rear knee keeps 3%
 // of its length in reserve at toe-off (pelvisLeadAtToeOff). Returns the pelvis height, W z, m.
 // Throws ConfigError when no such pose exists.
-double standForWalk(const Config& config, const model::HumanModel& human, const mjModel* m,
+double standForWalk(const Config& config, const model::HumanModel& human, const ArmCondition& arms, const mjModel* m,
                     mjData* d);
 
 // The gait parameters for the standing model: the config's gait.* keys, the feet, COM and its

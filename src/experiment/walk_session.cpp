@@ -32,7 +32,8 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   const mjModel* m = world_->model();
   mjData* d = world_->data();
 
-  z_pelvis_ref_ = standForWalk(config, human_, m, d);
+  arms_ = std::make_unique<ArmCondition>(config.arms.task, config.arms.amplitude_deg, m);
+  z_pelvis_ref_ = standForWalk(config, human_, *arms_, m, d);
   robot_ = std::make_unique<robot::RobotView>(m);
   robot_->update(d->qpos, d->qvel);
   const std::array<int, 2>& soles = world_->soleSites();
@@ -97,7 +98,9 @@ void WalkSession::buildController(const mjModel* m, const mjData* d) {
   }
   const wbc::Gains gains{config_.control.task_kp, config_.control.task_kd, config_.control.posture_kp,
                          config_.control.posture_kd};
-  controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, paperTasks(frames_), allContactSets(frames_),
+  std::vector<wbc::TaskSpec> tasks = paperTasks(frames_);
+  arms_->addTasks(m, d, frames_, tasks);
+  controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, std::move(tasks), allContactSets(frames_),
                                                            frames_.sole_site, q_nominal, torque_limit, range_margin,
                                                            gains);
   ref_ = controller_->makeReference();
@@ -113,6 +116,7 @@ WalkSession::~WalkSession() = default;
 void WalkSession::fillReference(double t) {
   plan_->sample(t, sample_);
   fillPaperTargets(sample_, holds_, frames_, ref_);
+  arms_->fillTargets(t, *plan_, ref_);
 }
 
 SessionStatus WalkSession::tick() {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "experiment/arm_condition.hpp"
 #include "experiment/config.hpp"
 #include "experiment/walk_plan.hpp"
 #include "experiment/walk_tasks.hpp"
@@ -111,6 +112,8 @@ class WalkSession {
   // Model frames of the tasks and contacts, and what the paper's tasks hold still.
   WalkFrames frames_;
   PaperHolds holds_;
+  // The arm condition (arms.task): its tasks follow the paper's.
+  std::unique_ptr<ArmCondition> arms_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<robot::RobotView> robot_;
   // The plan being walked.

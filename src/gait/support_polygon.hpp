@@ -9,7 +9,8 @@
 namespace armswing::gait {
 
 // The four corners (W xy, m) of a rectangular sole centred at p_W_sole with its length along
-// the unit heading (W xy), of the given length and width (m).
+// the unit heading (W xy), of the given length and width (m): the front two first (left of the
+// heading, then right), then the rear two (right, then left).
 std::vector<Eigen::Vector2d> soleCorners(const Eigen::Vector2d& p_W_sole, const Eigen::Vector2d& heading,
                                          double length_m, double width_m);
 
