@@ -174,7 +174,7 @@ const std::vector<Key>& registry() {
       {"control.posture_kd", field<&Config::control, &C::posture_kd>(),
        closed(0, 1e3), {}, "1/s", "posture damping"},
       {"arms.task", field<&Config::arms, &A::task>(),
-       {}, choiceNames(ArmTask{}), "", "arm condition (none: no task)"},
+       {}, choiceNames(ArmTask{}), "", "arm condition of the walk"},
       {"arms.amplitude", field<&Config::arms, &A::amplitude_deg>(),
        openLow(0, 90), {}, "deg", "anti_normal shoulder swing"},
   };

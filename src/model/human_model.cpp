@@ -324,24 +324,51 @@ void writeHeaderAndFloor(std::ostream& x, Sex sex, const BodyDims& d) {
     << " contype=\"0\" conaffinity=\"2\" condim=\"3\" rgba=\"0.6 0.7 0.6 1\"/>\n";
 }
 
+// The two segments of a limb (a leg or an arm), up to the distal segment's capsule: names, the
+// proximal body's position in its parent, inertials, capsule radii and ends (m, body frames).
+struct Limb {
+  // Body names without the side suffix, and the proximal three-hinge joint's prefix ("hip").
+  const char *proximal, *distal, *joint;
+  // Proximal body position in its parent, as MJCF text.
+  std::string pos;
+  const Inertial &proximal_inertial, &distal_inertial;
+  // Proximal capsule radius and length (the distal body sits at its end); distal radius and end z.
+  double proximal_radius_m, proximal_length_m, distal_radius_m, distal_end_z_m;
+  // The distal hinge's name prefix and its y axis (+1 knee, −1 elbow).
+  const char* hinge;
+  double hinge_axis_y;
+};
+
+// Opens a limb's proximal body (flexion, adduction and rotation hinges: −y, ∓x, ∓z) and its
+// distal body (one hinge about ±y), each with its capsule; the distal body is left open.
+void openLimb(std::ostream& x, const Limb& l, const std::vector<JointSpec>& joints, const std::string& sd,
+              double side, const char* ind) {
+  const auto J = [&](const std::string& name) -> const JointSpec& { return jointNamed(joints, name); };
+  const std::string jn = l.joint;
+  x << ind << "<body name=\"" << l.proximal << sd << "\" pos=\"" << l.pos << "\">\n"
+    << ind << "  " << inertialXml(l.proximal_inertial) << "\n"
+    << ind << "  " << hingeXml(J(jn + "_flex" + sd), 0, -1, 0) << "\n"
+    << ind << "  " << hingeXml(J(jn + "_add" + sd), -side, 0, 0) << "\n"
+    << ind << "  " << hingeXml(J(jn + "_rot" + sd), 0, 0, -side) << "\n"
+    << ind << "  <geom name=\"" << l.proximal << sd << "_geom\" type=\"capsule\" size=\"" << num(l.proximal_radius_m)
+    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -l.proximal_length_m) << "\"/>\n"
+    << ind << "  <body name=\"" << l.distal << sd << "\" pos=\"" << v3(0, 0, -l.proximal_length_m) << "\">\n"
+    << ind << "    " << inertialXml(l.distal_inertial) << "\n"
+    << ind << "    " << hingeXml(J(l.hinge + sd), 0, l.hinge_axis_y, 0) << "\n"
+    << ind << "    <geom name=\"" << l.distal << sd << "_geom\" type=\"capsule\" size=\"" << num(l.distal_radius_m)
+    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, l.distal_end_z_m) << "\"/>\n";
+}
+
 // One leg, a child of the pelvis: thigh, shank, foot with its sites; side = +1 left, -1 right.
 void writeLeg(std::ostream& x, const BodyDims& d, const std::vector<JointSpec>& joints, const std::string& sd,
               double side, const char* ind) {
   const auto J = [&](const std::string& name) -> const JointSpec& { return jointNamed(joints, name); };
-  const double L_th = d.len_thigh_m, L_sh = d.len_shank_m, L_foot = d.len_foot_m, h_ankle = d.ankle_height_m;
-  x << ind << "<body name=\"thigh" << sd << "\" pos=\"" << v3(0, side * d.hip_width_m / 2, 0) << "\">\n"
-    << ind << "  " << inertialXml(d.thigh) << "\n"
-    << ind << "  " << hingeXml(J("hip_flex" + sd), 0, -1, 0) << "\n"
-    << ind << "  " << hingeXml(J("hip_add" + sd), -side, 0, 0) << "\n"
-    << ind << "  " << hingeXml(J("hip_rot" + sd), 0, 0, -side) << "\n"
-    << ind << "  <geom name=\"thigh" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_thigh_m)
-    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_th) << "\"/>\n"
-    << ind << "  <body name=\"shank" << sd << "\" pos=\"" << v3(0, 0, -L_th) << "\">\n"
-    << ind << "    " << inertialXml(d.shank) << "\n"
-    << ind << "    " << hingeXml(J("knee" + sd), 0, 1, 0) << "\n"
-    << ind << "    <geom name=\"shank" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_shank_m)
-    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -(L_sh - d.r_shank_m)) << "\"/>\n"
-    << ind << "    <body name=\"foot" << sd << "\" pos=\"" << v3(0, 0, -L_sh) << "\">\n"
+  const double L_sh = d.len_shank_m, L_foot = d.len_foot_m, h_ankle = d.ankle_height_m;
+  openLimb(x,
+           {"thigh", "shank", "hip", v3(0, side * d.hip_width_m / 2, 0), d.thigh, d.shank, d.r_thigh_m,
+            d.len_thigh_m, d.r_shank_m, -(L_sh - d.r_shank_m), "knee", 1.0},
+           joints, sd, side, ind);
+  x << ind << "    <body name=\"foot" << sd << "\" pos=\"" << v3(0, 0, -L_sh) << "\">\n"
     << ind << "      " << inertialXml(d.foot) << "\n"
     << ind << "      " << hingeXml(J("ankle_flex" + sd), 0, -1, 0) << "\n"
     << ind << "      " << hingeXml(J("ankle_inv" + sd), -side, 0, 0) << "\n"
@@ -362,22 +389,12 @@ void writeLeg(std::ostream& x, const BodyDims& d, const std::vector<JointSpec>& 
 // One arm, a child of the torso: upper arm, forearm, hand (welded); side = +1 left, -1 right.
 void writeArm(std::ostream& x, const BodyDims& d, const std::vector<JointSpec>& joints, const std::string& sd,
               double side, const char* ind) {
-  const auto J = [&](const std::string& name) -> const JointSpec& { return jointNamed(joints, name); };
-  const double L_ua = d.len_upper_arm_m, L_fa = d.len_forearm_m, r_hand = d.r_hand_m;
-  x << ind << "<body name=\"upper_arm" << sd << "\" pos=\""
-    << v3(0, side * d.shoulder_width_m / 2, d.z_supra_m - d.z_omph_m) << "\">\n"
-    << ind << "  " << inertialXml(d.upper_arm) << "\n"
-    << ind << "  " << hingeXml(J("shoulder_flex" + sd), 0, -1, 0) << "\n"
-    << ind << "  " << hingeXml(J("shoulder_add" + sd), -side, 0, 0) << "\n"
-    << ind << "  " << hingeXml(J("shoulder_rot" + sd), 0, 0, -side) << "\n"
-    << ind << "  <geom name=\"upper_arm" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_upper_arm_m)
-    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_ua) << "\"/>\n"
-    << ind << "  <body name=\"forearm" << sd << "\" pos=\"" << v3(0, 0, -L_ua) << "\">\n"
-    << ind << "    " << inertialXml(d.forearm) << "\n"
-    << ind << "    " << hingeXml(J("elbow" + sd), 0, -1, 0) << "\n"
-    << ind << "    <geom name=\"forearm" << sd << "_geom\" type=\"capsule\" size=\"" << num(d.r_forearm_m)
-    << "\" fromto=\"" << v3(0, 0, 0) << " " << v3(0, 0, -L_fa) << "\"/>\n"
-    << ind << "    <body name=\"hand" << sd << "\" pos=\"" << v3(0, 0, -L_fa) << "\">\n"
+  const double L_fa = d.len_forearm_m, r_hand = d.r_hand_m;
+  openLimb(x,
+           {"upper_arm", "forearm", "shoulder", v3(0, side * d.shoulder_width_m / 2, d.z_supra_m - d.z_omph_m),
+            d.upper_arm, d.forearm, d.r_upper_arm_m, d.len_upper_arm_m, d.r_forearm_m, -L_fa, "elbow", -1.0},
+           joints, sd, side, ind);
+  x << ind << "    <body name=\"hand" << sd << "\" pos=\"" << v3(0, 0, -L_fa) << "\">\n"
     << ind << "      " << inertialXml(d.hand) << "\n"
     << ind << "      <geom name=\"hand" << sd << "_geom\" type=\"capsule\" size=\"" << num(r_hand)
     << "\" fromto=\"" << v3(0, 0, -r_hand) << " " << v3(0, 0, -d.len_hand_m) << "\"/>\n"
