@@ -85,8 +85,6 @@ void WalkSession::setUpPush(const mjModel* m) {
 }
 
 void WalkSession::buildController(const mjModel* m, const mjData* d) {
-  namespace names = armswing::model::names;
-  const std::array<int, 2>& soles = world_->soleSites();
   frames_ = walkFrames(m);
   Eigen::VectorXd q_nominal(m->nu), torque_limit(m->nu), range_margin(m->nu);
   for (int i = 0; i < m->nu; ++i) {

@@ -59,6 +59,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
     for (int a = 0; a < k_; ++a) leg_.push_back(a);
     AabN_.resize(k_, 6);
     E_.resize(k_, 6);
+    W_.resize(k_, 6);
   }
   const int s = static_cast<int>(leg_.size());
   B_.resize(6, s);
@@ -136,23 +137,44 @@ bool ContactSpace::computeFastBase() {
 }
 
 bool ContactSpace::computeGeneralBase() {
-  // SVD of J_b = J_c,base (c×6): rank r, J_b⁺ = V_r Σ_r⁻¹ U_rᵀ, N_b = V_{r..5}, U⊥ = U_{r..c−1}.
-  svd_base_.compute(Jc_.leftCols<6>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const auto& sigma = svd_base_.singularValues();
-  int r = 0;
-  while (r < sigma.size() && sigma[r] > conditionTolerance() * sigma[0]) ++r;
+  // J_b = J_c,base (c×6) of rank r: J_b⁺ (6×c), N_b (6×(6−r), its null space) and, for rows left
+  // over (d = c − r > 0), U⊥ (c×d, its left null space). One contact (c ≤ 6, full row rank): a
+  // Householder QR of J_bᵀ = Q R, J_b⁺ = Q_c R⁻ᵀ, N_b = the last 6 − c columns of Q. Otherwise
+  // (two contacts, or a rank the QR's pivots do not show as full) the SVD: J_b⁺ = V_r Σ_r⁻¹ U_rᵀ,
+  // N_b = V_{r..5}, U⊥ = U_{r..c−1}.
+  const double tol = conditionTolerance();
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxContactRows> pinv(6, c_);
+  Eigen::Matrix<double, 6, 6> basis;  // N_b in its last 6 − r columns
+  int r = c_;
+  bool full_row_rank = false;
+  if (c_ <= 6) {
+    qr_base_.compute(Jc_.leftCols<6>().transpose());
+    const auto R = qr_base_.matrixQR().topLeftCorner(c_, c_).template triangularView<Eigen::Upper>();
+    const auto diag = qr_base_.matrixQR().diagonal().head(c_).cwiseAbs();
+    full_row_rank = diag.minCoeff() >= tol * diag.maxCoeff();
+    if (full_row_rank) {
+      basis = qr_base_.householderQ();
+      pinv = basis.leftCols(c_);
+      R.transpose().template solveInPlace<Eigen::OnTheRight>(pinv);
+    }
+  }
+  if (!full_row_rank) {
+    svd_base_.compute(Jc_.leftCols<6>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const auto& sigma = svd_base_.singularValues();
+    r = 0;
+    while (r < sigma.size() && sigma[r] > tol * sigma[0]) ++r;
+    basis = svd_base_.matrixV();
+    pinv.noalias() = basis.leftCols(r) * sigma.head(r).cwiseInverse().asDiagonal() *
+                     svd_base_.matrixU().leftCols(r).transpose();
+  }
   d_ = c_ - r;
-  const auto V = svd_base_.matrixV();
-  const auto U = svd_base_.matrixU();
-  // B₀ = −J_b⁺ J_c,act = −V_r Σ_r⁻¹ U_rᵀ J_c,act.
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, kMaxContactRows> pinvT(6, c_);
-  pinvT.noalias() = V.leftCols(r) * sigma.head(r).cwiseInverse().asDiagonal() * U.leftCols(r).transpose();
-  B_.noalias() = -pinvT * Jc_.rightCols(k_);
+  // B₀ = −J_b⁺ J_c,act.
+  B_.noalias() = -pinv * Jc_.rightCols(k_);
   const int f = 6 - r;
   if (f > 0) {
     // Move the free base directions N_b A-orthogonally out of T: B = B₀ − N_b F⁻¹ Eᵀ.
     const Eigen::MatrixXd& A = robot_.A();
-    const auto Nb = V.rightCols(f);
+    const auto Nb = basis.rightCols(f);
     Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> AbbN(6, f);
     AbbN.noalias() = A.topLeftCorner<6, 6>() * Nb;
     AabN_.leftCols(f).noalias() = A.bottomLeftCorner(k_, 6) * Nb;
@@ -161,23 +183,35 @@ bool ContactSpace::computeGeneralBase() {
     Matrix66 F(f, f);
     F.noalias() = Nb.transpose() * AbbN;
     const Eigen::LLT<Matrix66> llt_F(F);
-    if (!wellConditioned(llt_F, conditionTolerance())) return false;
+    if (!wellConditioned(llt_F, tol)) return false;
     Matrix66 FinvNbT = Nb.transpose();
     llt_F.solveInPlace(FinvNbT);
     B_.noalias() -= FinvNbT.transpose() * E_.leftCols(f).transpose();
   }
   if (d_ == 0) return true;
   // C = U⊥ᵀ J_c,act; Z = U⊥.
+  const auto U = svd_base_.matrixU();
   Cn_.topRows(d_).noalias() = U.rightCols(d_).transpose() * Jc_.rightCols(k_);
   Zint_.leftCols(d_) = U.rightCols(d_);
   return true;
 }
 
 bool ContactSpace::computeH() {
-  // H = TᵀAT = A_aa + A_ab B + Bᵀ A_ba + Bᵀ A_bb B: A_aa changed on the leg rows and columns only.
+  // H = TᵀAT = A_aa + A_ab B + Bᵀ A_ba + Bᵀ A_bb B (fast path: A_aa changed on the leg rows and
+  // columns only).
   const int s = static_cast<int>(leg_.size());
   const Eigen::MatrixXd& A = robot_.A();
   H_ = A.bottomRightCorner(k_, k_);
+  if (!fast_) {
+    // B fills every column: H = A_aa + W B + (W B)ᵀ with W = A_ab + ½ Bᵀ A_bb (one k×6×k product).
+    W_ = A.bottomLeftCorner(k_, 6);
+    W_.noalias() += 0.5 * B_.transpose() * A.topLeftCorner<6, 6>();
+    AabB_.noalias() = W_ * B_;
+    H_ += AabB_;
+    H_ += AabB_.transpose();
+    llt_H_.compute(H_);
+    return wellConditioned(llt_H_, conditionTolerance());
+  }
   AabB_.noalias() = A.bottomLeftCorner(k_, 6) * B_;
   AbbB_.noalias() = A.topLeftCorner<6, 6>() * B_;
   BtAbbB_.noalias() = B_.transpose() * AbbB_;
@@ -238,13 +272,21 @@ void ContactSpace::wrenchFunctional(const Eigen::Ref<const Eigen::VectorXd>& w, 
 
 void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const {
   JT = J.rightCols(k_);
+  if (!fast_) {  // B fills every column
+    JT.noalias() += J.leftCols<6>() * B_;
+    return;
+  }
   for (size_t a = 0; a < leg_.size(); ++a) JT.col(leg_[a]).noalias() += J.leftCols<6>() * B_.col(a);
 }
 
 void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const {
+  q.tail(k_) = qa;
+  if (!fast_) {  // B fills every column
+    q.head<6>().noalias() = B_ * qa;
+    return;
+  }
   q.head<6>().setZero();
   for (size_t a = 0; a < leg_.size(); ++a) q.head<6>() += B_.col(a) * qa[leg_[a]];
-  q.tail(k_) = qa;
 }
 
 void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {

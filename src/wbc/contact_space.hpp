@@ -7,6 +7,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -165,12 +166,13 @@ class ContactSpace {
   // orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and Π = I − Wn Wnᵀ.
   // Scratch: J_c1 on the leg columns and A_bb B (6×s), A_ab B (k×s), BᵀA_bbB (s×s).
   Eigen::MatrixXd B_, H_, Cn_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
-  // General path scratch: A_ab N_b and E (k×(6−r)).
-  Eigen::MatrixXd AabN_, E_;
+  // General path scratch: A_ab N_b and E (k×(6−r)), W = A_ab + ½ BᵀA_bb (k×6).
+  Eigen::MatrixXd AabN_, E_, W_;
   // Internal wrenches Z (c×d, stored c×12).
   MatrixCC Zint_;
-  // SVD of the stacked base block (general path).
-  Eigen::JacobiSVD<MatrixC6, Eigen::FullPivHouseholderQRPreconditioner> svd_base_;
+  // Householder QR of J_bᵀ (one contact) and SVD of J_b (otherwise), general path.
+  Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> qr_base_{6, 6};
+  Eigen::JacobiSVD<MatrixC6, Eigen::ColPivHouseholderQRPreconditioner> svd_base_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
   Eigen::LLT<Eigen::MatrixXd> llt_H_;
   mutable Eigen::VectorXd tmp_k_;

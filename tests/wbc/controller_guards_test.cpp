@@ -112,7 +112,7 @@ TEST(ControllerGuards, RegularTicksAreOkWithAWellConditionedTaskInertia) {
 
 TEST(ControllerGuards, NonFiniteReferenceGivesNonFinite) {
   GuardRig rig;
-  for (const std::string& s : {"Double", "Left", "HeelFlat", "ToeRight"}) {
+  for (const char* s : {"Double", "Left", "HeelFlat", "ToeRight"}) {
     wbc::TaskReference ref = rig.holdReference(s);
     ref.targets[experiment::kTaskCom].a.x() = std::numeric_limits<double>::infinity();
     EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite) << s;
@@ -159,7 +159,7 @@ TEST(ControllerGuards, MomentLevelDroppedWhenNoTorqueOutsideTheTasksCanTurnTheFo
     std::copy(qpos.begin(), qpos.end(), d->qpos);
     std::copy(qvel.begin(), qvel.end(), d->qvel);
   });
-  for (const std::string& s : {"Left", "Right", "HeelLeft"}) {
+  for (const char* s : {"Left", "Right", "HeelLeft"}) {
     rig.ctrl->setFootMomentPolicy({true, 0.0});
     const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));
     ASSERT_EQ(r.status, ControlStatus::Ok) << s;
@@ -210,7 +210,7 @@ TEST(ControllerGuards, InRangeMarginFlagsTheJointsInsideTheirMargin) {
   const int k = static_cast<int>(rig.q_nom.size());
   const int elbow = rig.actuated("elbow_r");
   mjData* d = rig.f.data.get();
-  for (const std::string& s : {"Double", "Left", "HeelFlat", "ToeRight"}) {
+  for (const char* s : {"Double", "Left", "HeelFlat", "ToeRight"}) {
     // At the nominal pose no joint is inside its margin.
     rig.view->update(d->qpos, d->qvel);
     const wbc::ControlResult& at_nominal = rig.ctrl->compute(rig.holdReference(s));

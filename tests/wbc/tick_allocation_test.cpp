@@ -64,7 +64,7 @@ TEST(TickAllocation, EveryContactSetTickAllocatesNothing) {
       ctrl->setFootMomentPolicy({limited, 0.0});
       view.update(f.data->qpos, f.data->qvel);
       const wbc::TaskReference ref = test::holdReference(*ctrl, view, frames, test::contactSetNamed(frames, name));
-      ASSERT_EQ(ctrl->compute(ref).status, wbc::ControlStatus::Ok) << name;  // first use: warm
+      ASSERT_EQ(ctrl->compute(ref).status, wbc::ControlStatus::Ok) << name;
       const long before = g_allocations.load();
       view.update(f.data->qpos, f.data->qvel);
       const wbc::ControlResult& res = ctrl->compute(ref);
