@@ -1,6 +1,21 @@
 #include "wbc/contact.hpp"
 
+#include <stdexcept>
+
 namespace armswing::wbc {
+
+std::vector<Contact> contactsInRowOrder(const ContactSet& set, std::array<int, 2>& foot_of_contact) {
+  std::vector<Contact> out;
+  const bool right_first = set[1].type == ContactType::Sole6 && set[0].type != ContactType::Sole6;
+  for (int i = 0; i < 2; ++i) {
+    const int foot = right_first ? 1 - i : i;
+    if (set[foot].type == ContactType::None) continue;
+    foot_of_contact[out.size()] = foot;
+    out.push_back(set[foot]);
+  }
+  if (out.empty()) throw std::logic_error("wbc: a contact set without contact");
+  return out;
+}
 
 void contactJacobian(const robot::RobotView& robot, const Contact& contact, Eigen::Ref<Eigen::MatrixXd> J6,
                      Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::VectorXd> bias) {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <vector>
 
 #include "robot/robot_view.hpp"
 
@@ -35,6 +36,11 @@ inline bool operator==(const Contact& a, const Contact& b) {
 
 // What each foot touches, [left, right].
 using ContactSet = std::array<Contact, 2>;
+
+// The contacts of a set in row order, a Sole6 first when there is one (it selects the contact
+// space's fast path); foot_of_contact[i] is the foot (0 left, 1 right) of contact i. Throws
+// std::logic_error for a set without contact.
+std::vector<Contact> contactsInRowOrder(const ContactSet& set, std::array<int, 2>& foot_of_contact);
 
 // Rows of a foot's 6-D wrench [f; m] (W): the vertical force f_z and the vertical moment m_z.
 inline constexpr int kWrenchRowForceZ = 2, kWrenchRowMomentZ = 5;

@@ -10,29 +10,11 @@
 
 namespace armswing::wbc {
 
-namespace {
-
-// The contacts of a set in row order: a Sole6 first when there is one (the fast path).
-std::vector<Contact> contactOrder(const ContactSet& set, std::array<int, 2>& foot_of_contact) {
-  std::vector<Contact> out;
-  const bool right_first = set[1].type == ContactType::Sole6 && set[0].type != ContactType::Sole6;
-  for (int i = 0; i < 2; ++i) {
-    const int foot = right_first ? 1 - i : i;
-    if (set[foot].type == ContactType::None) continue;
-    foot_of_contact[out.size()] = foot;
-    out.push_back(set[foot]);
-  }
-  if (out.empty()) throw std::logic_error("WholeBodyController: a contact set without contact");
-  return out;
-}
-
-}  // namespace
-
 // Task-space buffers for one contact set; every size is fixed by (n, k, c, m).
 struct ModeWorkspace {
   ModeWorkspace(const robot::RobotView& robot, const ContactSet& set, const std::vector<TaskSpec>& tasks)
       : contacts(set),
-        cs(robot, contactOrder(set, foot_of_contact)),
+        cs(robot, contactsInRowOrder(set, foot_of_contact)),
         m(0),
         tau_task(robot.nu()),
         tau_null(robot.nu()),

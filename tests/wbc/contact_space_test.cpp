@@ -19,16 +19,6 @@ namespace {
 
 using test::HumanFixture;
 
-// The contacts of a named set, a Sole6 first (as the controller orders them).
-std::vector<wbc::Contact> orderedContacts(const wbc::ContactSet& set) {
-  std::vector<wbc::Contact> out;
-  for (int i = 0; i < 2; ++i) {
-    const int foot = set[1].type == wbc::ContactType::Sole6 && set[0].type != wbc::ContactType::Sole6 ? 1 - i : i;
-    if (set[foot].type != wbc::ContactType::None) out.push_back(set[foot]);
-  }
-  return out;
-}
-
 class ContactSpaceOperators : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
@@ -37,7 +27,8 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
   robot::RobotView view(m);
   view.update(f.data->qpos, f.data->qvel);
   const experiment::WalkFrames frames = experiment::walkFrames(m);
-  wbc::ContactSpace cs(view, orderedContacts(test::contactSetNamed(frames, GetParam())));
+  std::array<int, 2> foot_of_contact{};
+  wbc::ContactSpace cs(view, wbc::contactsInRowOrder(test::contactSetNamed(frames, GetParam()), foot_of_contact));
   ASSERT_TRUE(cs.compute());
   const int n = view.nv(), k = view.nu();
 
