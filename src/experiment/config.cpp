@@ -3,6 +3,7 @@
 #include "experiment/config.hpp"
 
 #include "experiment/config_registry.hpp"
+#include "gait/speed_relation.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -28,6 +29,9 @@ using namespace config_registry;
 constexpr double kLegPerHeight = 0.53;
 // Longest step as a fraction of the leg length estimate.
 constexpr double kStepPerLeg = 0.6;
+// Longest step with rolling feet (gait.feet = roll), in leg lengths: the heel strike and toe-off
+// reach about a foot length further.
+constexpr double kRollingStepPerLeg = 0.95;
 // Narrowest step width, m.
 constexpr double kMinStepWidth = 0.05;
 // Widest step width as a fraction of body.height.
@@ -153,12 +157,50 @@ std::string originOf(const Origins& origins, const std::string& name) {
   return it == origins.end() ? "default" : it->second;
 }
 
+// True when a key's value was given in a file or an override (not a default, and not carried
+// over from a config being edited).
+bool givenExplicitly(const Origins& origins, const std::string& name) {
+  const std::string origin = originOf(origins, name);
+  return origin != "default" && origin != "current config";
+}
+
+// gait.speed sets whichever of gait.step_length and gait.half_period was not given (both from the
+// human stride time when neither was); when both were given they must agree with it to 0.5 %.
+// The derived values are range-checked as if given. Throws ConfigError naming the keys.
+void resolveSpeed(Config& c, Origins& origins) {
+  Config::Gait& g = c.gait;
+  if (g.speed <= 0.0) return;
+  const bool length_given = givenExplicitly(origins, "gait.step_length");
+  const bool period_given = givenExplicitly(origins, "gait.half_period");
+  const std::string from = "from gait.speed " + formatDouble(g.speed) + " m/s";
+  if (length_given && period_given) {
+    const double implied = g.step_length / g.half_period;
+    if (std::abs(implied - g.speed) <= 0.005 * g.speed) return;
+    throw ConfigError("gait.speed: value '" + formatDouble(g.speed) + "' (from " + originOf(origins, "gait.speed") +
+                      ") contradicts gait.step_length '" + formatDouble(g.step_length) + "' (from " +
+                      originOf(origins, "gait.step_length") + ") and gait.half_period '" +
+                      formatDouble(g.half_period) + "' (from " + originOf(origins, "gait.half_period") +
+                      "), which make " + formatDouble(implied) +
+                      " m/s; allowed: give at most one of gait.step_length and gait.half_period with gait.speed");
+  }
+  if (!length_given && !period_given) g.half_period = 0.5 * gait::strideTimeForSpeed(g.speed, c.body.height_m);
+  if (length_given) g.half_period = g.step_length / g.speed;
+  if (!length_given) g.step_length = g.speed * g.half_period;
+  for (const char* name : {"gait.step_length", "gait.half_period"}) {
+    const Key& k = *findKey(name);
+    if (!givenExplicitly(origins, name)) {
+      parseValue(k, formatValue(k.access.get(c)), from);
+      origins[name] = from;
+    }
+  }
+}
+
 // Checks the relations between keys (after all overrides); throws ConfigError.
 void checkRelations(const Config& c, const Origins& origins) {
   const double h = c.body.height_m;
   const std::string height_note =
       "for body.height " + formatDouble(h) + " m (from " + originOf(origins, "body.height") + ")";
-  const double max_step = kStepPerLeg * kLegPerHeight * h;
+  const double max_step = (c.gait.feet == FootKind::Roll ? kRollingStepPerLeg : kStepPerLeg) * kLegPerHeight * h;
   constexpr double kSlack = 1e-12;
   if (c.gait.step_length > max_step * (1 + kSlack)) {
     char limit[32];
@@ -166,7 +208,9 @@ void checkRelations(const Config& c, const Origins& origins) {
     throw ConfigError("gait.step_length: value '" + formatDouble(c.gait.step_length) + "' (from " +
                       originOf(origins, "gait.step_length") + ") is too long " + height_note +
                       "; allowed: at most " + limit +
-                      " m (0.6 x leg length, leg length ~ 0.53 x body.height)");
+                      (c.gait.feet == FootKind::Roll ? " m (0.95 x leg length with gait.feet roll"
+                                                     : " m (0.6 x leg length with flat feet") +
+                      ", leg length ~ 0.53 x body.height)");
   }
   const double max_width = kMaxWidthPerHeight * h;
   if (c.gait.step_width < kMinStepWidth * (1 - kSlack) ||
@@ -298,6 +342,7 @@ Config parseConfig(const std::string& yaml_text, const std::string& source_name,
   readText(yaml_text, source_name, config, origins);
   for (const std::string& o : overrides) applyOne(config, o, "--set", origins);
   for (const LabelledOverride& o : labelled) applyOne(config, o.key_equals_value, o.source, origins);
+  resolveSpeed(config, origins);
   checkRelations(config, origins);
   return config;
 }
@@ -312,6 +357,7 @@ void applyOverride(Config& config, const std::string& key_equals_value) {
   Origins origins;
   for (const Key& k : registry()) origins[k.name] = "current config";
   applyOne(updated, key_equals_value, "--set", origins);
+  resolveSpeed(updated, origins);
   checkRelations(updated, origins);
   config = updated;
 }
@@ -322,6 +368,8 @@ void validateConfig(const Config& config) {
     origins[k.name] = "config";
     parseValue(k, formatValue(k.access.get(config)), "config");
   }
+  Config resolved = config;
+  resolveSpeed(resolved, origins);
   checkRelations(config, origins);
 }
 

@@ -30,6 +30,15 @@ enum class FootMomentMode { Free, Zero, Limit };
 // foot (pelvisLeadAtToeOff in walk_plan.hpp).
 enum class GaitType { Static, Dynamic };
 
+// gait.feet: flat (the paper's: soles land and lift level) or roll (heel strike, foot flat, heel
+// rise and toe-off on heel and toe line contacts; gait::GaitParams::foot_roll).
+enum class FootKind { Flat, Roll };
+
+// gait.hip_height: hold (the paper's pelvis-height task at the standing height) or legs (the
+// pelvis-height task follows the height the legs reach with near-straight knees,
+// gait::GaitParams::hip_from_legs).
+enum class HipHeight { Hold, Legs };
+
 // perturb.direction: the push's direction, W +x, −x, +y, −y.
 enum class PushDirection { Forward, Back, Left, Right };
 
@@ -56,6 +65,19 @@ struct Config {
     GaitType type = GaitType::Static;
     // gait.leg_extension: hip-ankle distance over straight leg length while walking (knees bent).
     double leg_extension = 0.92;
+    // gait.speed: walking speed, m/s, that sets step_length and half_period from the human stride
+    // time (gait/speed_relation.hpp) unless they are given; 0: off.
+    double speed = 0.0;
+    // gait.feet: flat | roll.
+    FootKind feet = FootKind::Flat;
+    // gait.heel_strike: sole pitch at heel strike, toe up, deg (gait.feet = roll).
+    double heel_strike_deg = 15.0;
+    // gait.toe_off: sole pitch at toe-off, toe down, deg (gait.feet = roll).
+    double toe_off_deg = 30.0;
+    // gait.hip_height: hold | legs.
+    HipHeight hip_height = HipHeight::Hold;
+    // gait.knee_flex: knee flexion where the legs reach furthest, deg (gait.hip_height = legs).
+    double knee_flex_deg = 10.0;
   } gait;
 
   // ground.* keys.
@@ -170,6 +192,12 @@ std::string toString(ArmTask task);
 
 // "static" | "dynamic".
 std::string toString(GaitType type);
+
+// "flat" | "roll".
+std::string toString(FootKind feet);
+
+// "hold" | "legs".
+std::string toString(HipHeight mode);
 
 // "forward" | "back" | "left" | "right".
 std::string toString(PushDirection direction);

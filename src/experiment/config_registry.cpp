@@ -42,6 +42,18 @@ const std::vector<std::string>& choiceNames(GaitType) {
   return names;
 }
 
+// Choice names of FootKind, in enumerator order.
+const std::vector<std::string>& choiceNames(FootKind) {
+  static const std::vector<std::string> names{"flat", "roll"};
+  return names;
+}
+
+// Choice names of HipHeight, in enumerator order.
+const std::vector<std::string>& choiceNames(HipHeight) {
+  static const std::vector<std::string> names{"hold", "legs"};
+  return names;
+}
+
 // Choice names of PushDirection, in enumerator order.
 const std::vector<std::string>& choiceNames(PushDirection) {
   static const std::vector<std::string> names{"forward", "back", "left", "right"};
@@ -123,6 +135,8 @@ const std::vector<Key>& registry() {
        {}, choiceNames(model::Sex{}), "", "de Leva table rows"},
       {"gait.type", field<&Config::gait, &G::type>(),
        {}, choiceNames(GaitType{}), "", "crouch: pelvis lead 1|0.75 step"},
+      {"gait.speed", field<&Config::gait, &G::speed>(),
+       closed(0, 2.0), {}, "m/s", "sets step length, half period (0: off)"},
       {"gait.steps", field<&Config::gait, &G::steps>(),
        closed(2, 200), {}, "", "swing phases (last closes)"},
       {"gait.step_length", field<&Config::gait, &G::step_length>(),
@@ -141,6 +155,16 @@ const std::vector<Key>& registry() {
        closed(0, 30), {}, "s", "standing after last step"},
       {"gait.leg_extension", field<&Config::gait, &G::leg_extension>(),
        closed(0.7, 0.99), {}, "", "hip-ankle / leg length"},
+      {"gait.feet", field<&Config::gait, &G::feet>(),
+       {}, choiceNames(FootKind{}), "", "flat soles | heel-to-toe roll"},
+      {"gait.heel_strike", field<&Config::gait, &G::heel_strike_deg>(),
+       closed(0, 40), {}, "deg", "sole toe-up at heel strike (roll)"},
+      {"gait.toe_off", field<&Config::gait, &G::toe_off_deg>(),
+       closed(0, 60), {}, "deg", "sole toe-down at toe-off (roll)"},
+      {"gait.hip_height", field<&Config::gait, &G::hip_height>(),
+       {}, choiceNames(HipHeight{}), "", "hold standing | as the legs reach"},
+      {"gait.knee_flex", field<&Config::gait, &G::knee_flex_deg>(),
+       closed(3, 40), {}, "deg", "knee bend at full reach (legs)"},
       {"ground.friction", field<&Config::ground, &Gr::friction>(),
        openLow(0, 5), {}, "", "floor Coulomb friction"},
       {"ground.patch_friction", field<&Config::ground, &Gr::patch_friction>(),
@@ -307,6 +331,10 @@ std::string toString(FootMomentMode mode) { return std::get<std::string>(toValue
 std::string toString(ArmTask task) { return std::get<std::string>(toValue(task)); }
 
 std::string toString(GaitType type) { return std::get<std::string>(toValue(type)); }
+
+std::string toString(FootKind feet) { return std::get<std::string>(toValue(feet)); }
+
+std::string toString(HipHeight mode) { return std::get<std::string>(toValue(mode)); }
 
 std::string toString(PushDirection direction) { return std::get<std::string>(toValue(direction)); }
 

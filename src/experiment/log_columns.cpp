@@ -22,7 +22,7 @@ const char* supportName(const TickRecord& r) {
 const wbc::ControlResult& ctl(const TickRecord& r) { return *r.control; }
 
 // Error of a paper task (m or rad; 0 while inactive).
-double taskError(const TickRecord& r, PaperTask task) { return r.control->task_error[task]; }
+double taskError(const TickRecord& r, WalkTask task) { return r.control->task_error[task]; }
 
 using R = const TickRecord&;
 

@@ -43,6 +43,26 @@ double swingZmpGain(const mjModel* m, const mjData* d) {
          (m->body_subtreemass[0] * -m->opt.gravity[2]);
 }
 
+// A plastic impact of the contacts `contacts` at the state `robot` was updated to: their points
+// stop, v⁺ = v − A⁻¹J_cᵀ(J_c A⁻¹J_cᵀ)⁻¹J_c v (n). The dry runs' ideal contacts constrain only
+// accelerations, so a contact that starts moving would otherwise keep its velocity.
+void plasticImpact(const robot::RobotView& robot, const wbc::ContactSet& contacts, std::vector<double>& v) {
+  const int n = robot.nv();
+  int rows = 0;
+  for (const wbc::Contact& c : contacts) rows += wbc::contactRows(c.type);
+  Eigen::MatrixXd Jc(rows, n), J6(6, n), AinvJcT(n, rows);
+  Eigen::VectorXd bias(rows);
+  for (int i = 0, row = 0; i < 2; row += wbc::contactRows(contacts[i].type), ++i) {
+    if (contacts[i].type != wbc::ContactType::None)
+      wbc::contactJacobian(robot, contacts[i], J6, Jc.middleRows(row, wbc::contactRows(contacts[i].type)),
+                           bias.segment(row, wbc::contactRows(contacts[i].type)));
+  }
+  robot.solveA(AinvJcT, Jc.transpose());
+  Eigen::Map<Eigen::VectorXd> v_W(v.data(), n);
+  const Eigen::VectorXd impulse = (Jc * AinvJcT).ldlt().solve(Jc * v_W);
+  v_W -= AinvJcT * impulse;
+}
+
 // Runs the controller along `plan` on its own model (ideal contacts, state integrated from
 // qpos0 at rest). Returns, every plan_dt, predicted whole-body CoP − reference ZMP (W, m), and
 // fills `check` (a run that stops early has an infinite CoP error).
@@ -51,6 +71,7 @@ std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qp
   const mjModel* m = rig.m;
   std::vector<double> q(qpos0, qpos0 + m->nq), v(m->nv, 0.0);
   Eigen::VectorXd qdd(m->nv);
+  gait::ContactSchedule contacts_before;
   const double dt = rig.timestep_s, plan_dt = plan.params().plan_dt;
   std::vector<Eigen::Vector2d> error;
   check = PlanCheck{};
@@ -60,6 +81,12 @@ std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qp
     const double t = i * dt;
     rig.robot.update(q.data(), v.data());
     const gait::GaitSample& sample = rig.fill(plan, t);
+    // Rolling feet: a sole that lands or comes down flat stops in a plastic impact.
+    if (plan.params().foot_roll && i > 0 && sample.contacts != contacts_before) {
+      plasticImpact(rig.robot, rig.reference.contacts, v);
+      rig.robot.update(q.data(), v.data());
+    }
+    contacts_before = sample.contacts;
     const wbc::ControlResult& res = rig.controller.compute(rig.reference);
     if (res.status != wbc::ControlStatus::Ok) {
       check.failure = std::string(controlStatusText(res.status)) + " at t = " + std::to_string(t) + " s";
@@ -105,6 +132,24 @@ std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qp
   return error;
 }
 
+// The left leg's geometry on the standing model `d` (feet flat, pelvis upright).
+gait::LegGeometry legGeometry(const mjModel* m, const mjData* d, const Eigen::Vector2d& p_W_com, int sole_site) {
+  namespace names = armswing::model::names;
+  const auto at = [&](const char* body) {
+    return Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * mj_name2id(m, mjOBJ_BODY, body)));
+  };
+  const Eigen::Vector3d p_pelvis = at(names::kPelvis), p_hip = at("thigh_l"), p_knee = at("shank_l"),
+                        p_ankle = at(names::kFootL);
+  gait::LegGeometry g;
+  g.thigh_m = (p_knee - p_hip).norm();
+  g.shank_m = (p_ankle - p_knee).norm();
+  g.hip_half_width_m = std::abs(p_hip.y() - p_pelvis.y());
+  g.p_com_to_pelvis = p_pelvis.head<2>() - p_W_com;
+  g.p_sole_to_ankle = p_ankle - Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * sole_site);
+  g.z_W_pelvis_stand = p_pelvis.z();
+  return g;
+}
+
 }  // namespace
 
 double pelvisLeadAtToeOff(GaitType type) { return type == GaitType::Static ? 1.0 : 0.75; }
@@ -117,8 +162,11 @@ double standForWalk(const Config& config, const model::HumanModel& human, const 
   // ahead of the rear foot.
   const double reach = 0.97 * human.leg_length_m;
   const double half_step = pelvisLeadAtToeOff(config.gait.type) * config.gait.step_length;
-  const double z_pelvis = human.ankle_height_m + std::min(config.gait.leg_extension * human.leg_length_m,
-                                                          std::sqrt(reach * reach - half_step * half_step));
+  const double extended = config.gait.leg_extension * human.leg_length_m;
+  const double z_pelvis =
+      human.ankle_height_m + (config.gait.feet == FootKind::Roll
+                                  ? extended
+                                  : std::min(extended, std::sqrt(reach * reach - half_step * half_step)));
   StandingTarget target{Eigen::Vector3d(0, 0.5 * config.gait.step_width, 0),
                         Eigen::Vector3d(0, -0.5 * config.gait.step_width, 0), z_pelvis};
   for (int i = 0; i < m->nu; ++i) d->qpos[robot::kBaseQposDim + i] = human.joints[i].nominal_rad;
@@ -134,11 +182,19 @@ double standForWalk(const Config& config, const model::HumanModel& human, const 
   return z_pelvis;
 }
 
-gait::GaitParams gaitParams(const Config::Gait& gait, const mjModel* m, const mjData* d,
-                            const robot::RobotView& robot, const std::array<int, 2>& sole_sites) {
+gait::GaitParams gaitParams(const Config::Gait& gait, const model::HumanModel& human, const mjModel* m,
+                            const mjData* d, const robot::RobotView& robot, const std::array<int, 2>& sole_sites) {
   // The keys' fields (and the plan's own defaults for the rest) as the config holds them.
   gait::GaitParams g = gait;
+  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+  g.foot_roll = gait.feet == FootKind::Roll;
+  g.foot_length = human.foot_length_m;
+  g.heel_strike_pitch = gait.heel_strike_deg * kDegToRad;
+  g.toe_off_pitch = gait.toe_off_deg * kDegToRad;
   const Eigen::Vector3d p_com = robot.p_W_com();
+  g.hip_from_legs = gait.hip_height == HipHeight::Legs;
+  g.legs = legGeometry(m, d, p_com.head<2>(), sole_sites[0]);
+  g.legs.knee_flex_rad = gait.knee_flex_deg * kDegToRad;
   g.com_height = p_com.z();
   g.gravity_mps2 = -m->opt.gravity[2];
   g.p_W_soleL0 = robot.p_W_site(sole_sites[0]);

@@ -45,16 +45,17 @@ inline constexpr double kPlanCopTolerance = 0.01;
 double pelvisLeadAtToeOff(GaitType type);
 
 // Puts `d` in the quiet-standing pose the walk starts from, at rest (mj_forward done): feet at
-// ±gait.step_width/2, arms as the arm condition poses them, knees bent to gait.leg_extension, and low enough that the rear knee keeps 3%
-// of its length in reserve at toe-off (pelvisLeadAtToeOff). Returns the pelvis height, W z, m.
+// ±gait.step_width/2, arms as the arm condition poses them, knees bent to gait.leg_extension, and
+// (flat feet) low enough that the rear knee keeps 3% of its length in reserve at toe-off
+// (pelvisLeadAtToeOff); rolling feet reach the step on their toes. Returns the pelvis height, W z, m.
 // Throws ConfigError when no such pose exists.
 double standForWalk(const Config& config, const model::HumanModel& human, const ArmCondition& arms, const mjModel* m,
                     mjData* d);
 
 // The gait parameters for the standing model: the config's gait.* keys, the feet, COM and its
-// height from `robot` (updated to `d`), the model's |g| and the swing-leg ZMP gain. `sole_sites`:
-// the left and right sole site ids.
-gait::GaitParams gaitParams(const Config::Gait& gait, const mjModel* m, const mjData* d,
+// height from `robot` (updated to `d`), the model's |g|, foot length and the swing-leg ZMP gain.
+// `sole_sites`: the left and right sole site ids.
+gait::GaitParams gaitParams(const Config::Gait& gait, const model::HumanModel& human, const mjModel* m, const mjData* d,
                             const robot::RobotView& robot, const std::array<int, 2>& sole_sites);
 
 // The walk's own reference filling: samples `plan` at t (s) into the reference the controller

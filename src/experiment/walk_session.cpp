@@ -37,7 +37,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   robot_ = std::make_unique<robot::RobotView>(m);
   robot_->update(d->qpos, d->qvel);
   const std::array<int, 2>& soles = world_->soleSites();
-  auto first_plan = std::make_unique<gait::GaitPlan>(gaitParams(config.gait, m, d, *robot_, soles));
+  auto first_plan = std::make_unique<gait::GaitPlan>(gaitParams(config.gait, human_, m, d, *robot_, soles));
   com_start_ = robot_->p_W_com().head<2>();
   end_time_ = first_plan->duration();
   setUpPush(m);
@@ -96,7 +96,7 @@ void WalkSession::buildController(const mjModel* m, const mjData* d) {
   }
   const wbc::Gains gains{config_.control.task_kp, config_.control.task_kd, config_.control.posture_kp,
                          config_.control.posture_kd};
-  std::vector<wbc::TaskSpec> tasks = paperTasks(frames_);
+  std::vector<wbc::TaskSpec> tasks = walkTasks(frames_);
   arms_->addTasks(m, d, frames_, tasks);
   controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, std::move(tasks), allContactSets(frames_),
                                                            frames_.sole_site, q_nominal, torque_limit, range_margin,
@@ -107,13 +107,14 @@ void WalkSession::buildController(const mjModel* m, const mjData* d) {
   holds_.R_W_torso = robot_->R_W_body(frames_.torso);
   holds_.R_W_head = robot_->R_W_body(frames_.head);
   holds_.z_W_pelvis = robot_->p_W_body(frames_.pelvis).z();
+  holds_.hip_from_legs = config_.gait.hip_height == HipHeight::Legs;
 }
 
 WalkSession::~WalkSession() = default;
 
 void WalkSession::fillReference(double t) {
   plan_->sample(t, sample_);
-  fillPaperTargets(sample_, holds_, frames_, ref_);
+  fillWalkTargets(sample_, holds_, frames_, ref_);
   arms_->fillTargets(t, *plan_, ref_);
 }
 

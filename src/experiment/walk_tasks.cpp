@@ -1,5 +1,6 @@
 #include "experiment/walk_tasks.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <string>
 
@@ -31,32 +32,42 @@ WalkFrames walkFrames(const mjModel* m) {
   return f;
 }
 
-std::vector<wbc::TaskSpec> paperTasks(const WalkFrames& f) {
+std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& f) {
   using wbc::TaskKind;
-  std::vector<wbc::TaskSpec> t(kPaperTaskCount);
+  std::vector<wbc::TaskSpec> t(kWalkTaskCount);
   t[kTaskCom] = {"com", TaskKind::Com, -1, -1, -1, {0, 1}, {}, -1};
   t[kTaskPelvisZ] = {"pelvis_z", TaskKind::Position, f.pelvis, -1, -1, {2}, {}, -1};
-  t[kTaskPelvisOri] = {"pelvis_ori", TaskKind::Orientation, f.pelvis, -1, -1, {}, {}, -1};
-  t[kTaskChestOri] = {"chest_ori", TaskKind::Orientation, f.torso, -1, -1, {}, {}, -1};
-  t[kTaskHeadOri] = {"head_ori", TaskKind::Orientation, f.head, -1, -1, {}, {}, -1};
+  t[kTaskPelvisOri] = {"pelvis_ori", TaskKind::Orientation, f.pelvis, -1, -1, {0, 1, 2}, {}, -1};
+  t[kTaskChestOri] = {"chest_ori", TaskKind::Orientation, f.torso, -1, -1, {0, 1, 2}, {}, -1};
+  t[kTaskHeadOri] = {"head_ori", TaskKind::Orientation, f.head, -1, -1, {0, 1, 2}, {}, -1};
   for (int foot = 0; foot < 2; ++foot) {
     const char* side = foot == 0 ? "_l" : "_r";
     t[foot == 0 ? kTaskSwingPosL : kTaskSwingPosR] = {std::string("swing_pos") + side, TaskKind::Position, -1,
                                                       f.sole_site[foot], -1, {0, 1, 2}, {}, foot};
     t[foot == 0 ? kTaskSwingOriL : kTaskSwingOriR] = {std::string("swing_ori") + side, TaskKind::Orientation, -1,
-                                                      f.sole_site[foot], -1, {}, {}, foot};
+                                                      f.sole_site[foot], -1, {0, 1, 2}, {}, foot};
+    // A sole on its heel or toe edge turns about the edge (W y): its pitch is the one free angle.
+    t[foot == 0 ? kTaskRollL : kTaskRollR] = {std::string("roll") + side, TaskKind::Orientation, -1, f.sole_site[foot],
+                                              -1, {1}, {}, foot, wbc::ContactType::Line5};
   }
   return t;
 }
 
-void fillPaperTargets(const gait::GaitSample& s, const PaperHolds& holds, const WalkFrames& frames,
+void fillWalkTargets(const gait::GaitSample& s, const PaperHolds& holds, const WalkFrames& frames,
                       wbc::TaskReference& ref) {
   ref.contacts = contactSetOf(s.contacts, frames);
   wbc::TaskTarget& com = ref.targets[kTaskCom];
   com.x = s.p_W_com;
   com.v = s.v_W_com;
   com.a = s.a_W_com;
-  ref.targets[kTaskPelvisZ].x[0] = holds.z_W_pelvis;
+  // The pelvis height: held at standing, or as the legs reach (a plan with hip_from_legs).
+  wbc::TaskTarget& hip = ref.targets[kTaskPelvisZ];
+  hip.x[0] = holds.z_W_pelvis;
+  if (holds.hip_from_legs) {
+    hip.x[0] = s.z_W_hip;
+    hip.v[0] = s.vz_W_hip;
+    hip.a[0] = s.az_W_hip;
+  }
   ref.targets[kTaskPelvisOri].R = holds.R_W_pelvis;
   ref.targets[kTaskChestOri].R = holds.R_W_torso;
   ref.targets[kTaskHeadOri].R = holds.R_W_head;
@@ -65,13 +76,22 @@ void fillPaperTargets(const gait::GaitSample& s, const PaperHolds& holds, const 
     ref.targets[task].v = s.v_W_swing;
     ref.targets[task].a = s.a_W_swing;
   }
-  // The swing sole is held level (identity orientation).
-  ref.targets[kTaskSwingOriL].R.setIdentity();
-  ref.targets[kTaskSwingOriR].R.setIdentity();
-  // Load share in double support: where the reference ZMP lies between the soles. It blends from
-  // the old stance foot to the new one, so the foot about to lift carries nothing at the end of
-  // double support and the one just landed carries nothing at its start.
-  const Eigen::Vector2d pL = s.p_W_soleL.head<2>(), pR = s.p_W_soleR.head<2>();
+  // The swing sole at its planned pitch (level for flat feet), and a rolling sole's pitch: a
+  // rotation about W y by −pitch (toe up +), ω_y = −pitch rate.
+  for (int foot = 0; foot < 2; ++foot) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(-s.pitch[foot], Eigen::Vector3d::UnitY()).toRotationMatrix();
+    wbc::TaskTarget& swing = ref.targets[foot == 0 ? kTaskSwingOriL : kTaskSwingOriR];
+    wbc::TaskTarget& roll = ref.targets[foot == 0 ? kTaskRollL : kTaskRollR];
+    swing.R = roll.R = R;
+    swing.v = Eigen::Vector3d(0.0, -s.pitch_rate[foot], 0.0);
+    swing.a = Eigen::Vector3d(0.0, -s.pitch_acc[foot], 0.0);
+    roll.v[0] = -s.pitch_rate[foot];
+    roll.a[0] = -s.pitch_acc[foot];
+  }
+  // Load share in double support: where the reference ZMP lies between the feet's load points. It
+  // blends from the old stance foot to the new one, so the foot about to lift carries nothing at
+  // the end of double support and the one just landed carries nothing at its start.
+  const Eigen::Vector2d pL = s.p_W_load[0], pR = s.p_W_load[1];
   const Eigen::Vector2d LR = pL - pR;
   ref.load_share_left = std::clamp((s.p_W_zmp - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
 }

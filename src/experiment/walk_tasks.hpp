@@ -1,6 +1,7 @@
 // The walk's task stack and contact sets as data: the paper's tasks (§4: horizontal COM, pelvis
-// height, pelvis, chest and head orientation, swing-sole position and orientation), their targets
-// from the gait plan, and the controller contact set of each foot phase of the schedule.
+// height, pelvis, chest and head orientation, swing-sole position and orientation) and the sole
+// pitch of a foot rolling on its heel or toe edge, their targets from the gait plan, and the
+// controller contact set of each foot phase of the schedule.
 // World frame W, SI units.
 #pragma once
 
@@ -28,8 +29,9 @@ struct WalkFrames {
 // The frames of the human model; throws sim::MujocoError if the model lacks one.
 WalkFrames walkFrames(const mjModel* m);
 
-// Indices of the paper's tasks in the stack, in row order (tasks added after them follow).
-enum PaperTask : int {
+// Indices of the walk's tasks in the stack, in row order (tasks added after them follow): the
+// paper's, then the rolling soles' pitch (active only while that foot is on a heel or toe edge).
+enum WalkTask : int {
   kTaskCom = 0,
   kTaskPelvisZ,
   kTaskPelvisOri,
@@ -39,11 +41,13 @@ enum PaperTask : int {
   kTaskSwingOriL,
   kTaskSwingPosR,
   kTaskSwingOriR,
-  kPaperTaskCount
+  kTaskRollL,
+  kTaskRollR,
+  kWalkTaskCount
 };
 
-// The paper's tasks, indexed by PaperTask.
-std::vector<wbc::TaskSpec> paperTasks(const WalkFrames& frames);
+// The walk's tasks, indexed by WalkTask.
+std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& frames);
 
 // What the paper's tasks hold still: the upright orientations and the hip height.
 struct PaperHolds {
@@ -52,10 +56,12 @@ struct PaperHolds {
                   R_W_head = Eigen::Matrix3d::Identity();
   // Pelvis height, m.
   double z_W_pelvis = 0.9;
+  // True: the pelvis height follows the plan's hip height from the legs instead (hip_from_legs).
+  bool hip_from_legs = false;
 };
 
-// Writes the paper tasks' targets, the contact set and the load share for one plan sample.
-void fillPaperTargets(const gait::GaitSample& sample, const PaperHolds& holds, const WalkFrames& frames,
+// Writes the walk tasks' targets, the contact set and the load share for one plan sample.
+void fillWalkTargets(const gait::GaitSample& sample, const PaperHolds& holds, const WalkFrames& frames,
                       wbc::TaskReference& ref);
 
 // The contact of one foot phase: none, a Line5 at the heel or toe edge, or the Sole6.

@@ -55,6 +55,16 @@ void validate(const GaitParams& p) {
   require(p.plan_dt > 0.0 && std::isfinite(p.plan_dt), "plan_dt", p.plan_dt, "> 0 s");
   require(p.preview_time >= 0.0 && std::isfinite(p.preview_time), "preview_time",
           p.preview_time, ">= 0 s");
+  if (p.foot_roll) {
+    require(p.foot_length > 0.0 && std::isfinite(p.foot_length), "foot_length", p.foot_length, "> 0 m");
+    require(p.heel_strike_pitch >= 0.0 && p.heel_strike_pitch <= 1.0, "heel_strike_pitch", p.heel_strike_pitch,
+            "[0, 1] rad");
+    require(p.toe_off_pitch >= 0.0 && p.toe_off_pitch <= 1.2, "toe_off_pitch", p.toe_off_pitch, "[0, 1.2] rad");
+    require(p.heel_rise > 0.0 && p.heel_rise < 1.0, "heel_rise", p.heel_rise, "(0, 1), exclusive");
+    require(p.heel_contact > 0.0 && p.heel_contact < 1.0, "heel_contact", p.heel_contact, "(0, 1), exclusive");
+    require(p.heel_zmp_margin >= 0.0 && p.heel_zmp_margin < 0.5, "heel_zmp_margin", p.heel_zmp_margin,
+            "[0, 0.5)");
+  }
   requireFinite(p.p_W_soleL0, "p_W_soleL0");
   requireFinite(p.p_W_soleR0, "p_W_soleR0");
   requireFinite(p.p_W_com0, "p_W_com0");
@@ -133,6 +143,7 @@ GaitPlan::GaitPlan(const GaitParams& params) : params_(params) {
     com_v_[k] = {x_states[k](1), y_states[k](1)};
     com_a_[k] = {x_states[k](2), y_states[k](2)};
   }
+  if (p.hip_from_legs) planHipHeight();
 }
 
 GaitPlan::Phase GaitPlan::phaseAt(double t) const noexcept {
@@ -151,6 +162,7 @@ GaitPlan::Phase GaitPlan::phaseAt(double t) const noexcept {
 }
 
 Eigen::Vector2d GaitPlan::zmpReference(const Phase& phase) const noexcept {
+  if (params_.foot_roll) return rollingZmpReference(phase);
   const Eigen::Vector2d& p_W_to = p_W_support_[static_cast<std::size_t>(phase.index)];
   if (!phase.blending) return p_W_to;
   const Eigen::Vector2d& p_W_from = p_W_support_[static_cast<std::size_t>(phase.index - 1)];
@@ -173,6 +185,15 @@ void GaitPlan::comAt(double t, GaitSample& out) const noexcept {
 }
 
 void GaitPlan::feetAt(const Phase& phase, GaitSample& out) const noexcept {
+  if (params_.foot_roll) {
+    rollingFeetAt(phase, out);
+    return;
+  }
+  flatFeetAt(phase, out);
+  out.p_W_load = {out.p_W_soleL.head<2>(), out.p_W_soleR.head<2>()};
+}
+
+void GaitPlan::flatFeetAt(const Phase& phase, GaitSample& out) const noexcept {
   const int steps = params_.steps;
   out.step_index = phase.index;
   out.contacts.foot = {FootPhase::Flat, FootPhase::Flat};
@@ -216,6 +237,7 @@ void GaitPlan::sample(double t, GaitSample& out) const noexcept {
   feetAt(phase, out);
   comAt(t_s, out);
   out.p_W_zmp = zmpReference(phase);
+  hipAt(t_s, out);
   if (beyond_end) {
     out.v_W_com.setZero();
     out.a_W_com.setZero();

@@ -31,6 +31,24 @@ inline bool operator!=(const ContactSchedule& a, const ContactSchedule& b) { ret
 // "none" | "heel" | "flat" | "toe".
 const char* toString(FootPhase phase) noexcept;
 
+// The legs' geometry that sets the hip height (GaitParams::hip_from_legs), standing model, m.
+struct LegGeometry {
+  // Thigh (hip to knee) and shank (knee to ankle) joint-centre distances, m.
+  double thigh_m = 0.42, shank_m = 0.43;
+  // Lateral distance of each hip joint centre from the pelvis origin, m.
+  double hip_half_width_m = 0.09;
+  // Pelvis origin (the hip joints' height) minus the whole-body COM, horizontal, W, m.
+  Eigen::Vector2d p_com_to_pelvis = Eigen::Vector2d::Zero();
+  // Ankle joint centre from the sole centre, in the foot frame (x toe-ward, z up), m.
+  Eigen::Vector3d p_sole_to_ankle{-0.07, 0.0, 0.08};
+  // Knee flexion the legs keep where they reach furthest, rad.
+  double knee_flex_rad = 0.17;
+  // Knee flexion of a leg on its toe at toe-off, rad (it bends as the heel rises, as people's do).
+  double knee_flex_toe_off_rad = 0.7;
+  // Standing pelvis-origin height, W z, m: the hip-height plan never rises above it.
+  double z_W_pelvis_stand = 0.9;
+};
+
 // Everything that defines a walk. The defaults are the walk's: the run configuration holds this
 // struct for its gait.* keys and checks their user-facing ranges before a plan is built.
 struct GaitParams {
@@ -73,6 +91,28 @@ struct GaitParams {
   std::vector<Eigen::Vector2d> zmp_offset;
   // True: the right foot swings first.
   bool right_foot_first = true;
+  // Feet that roll: heel strike with the sole toe-up, foot flat, heel rise and toe-off, with the
+  // reference ZMP running from heel to toe under each stance foot. False: the paper's flat feet,
+  // which land and lift level.
+  bool foot_roll = false;
+  // Sole length, heel edge to toe edge, m; the sole centre is midway (foot_roll only).
+  double foot_length = 0.26;
+  // Sole pitch at heel strike, toe up, rad (foot_roll only).
+  double heel_strike_pitch = 0.26;
+  // Sole pitch at toe-off, toe down, rad, as a positive angle (foot_roll only).
+  double toe_off_pitch = 0.52;
+  // Fraction of single support after which the stance heel rises (foot_roll only).
+  double heel_rise = 0.4;
+  // Fraction of double support the landed foot spends on its heel before it is flat (foot_roll).
+  double heel_contact = 0.5;
+  // How far ahead of the heel edge the reference ZMP enters a flat sole, in sole lengths.
+  double heel_zmp_margin = 0.25;
+  // Hip height from the legs: the pelvis height is planned as high as every foot on the ground (and
+  // the swing foot as it comes down to land) lets its leg reach with the knee bent to
+  // legs.knee_flex_rad, smoothed so it never exceeds that reach. False: no hip-height plan.
+  bool hip_from_legs = false;
+  // The legs' geometry (hip_from_legs only).
+  LegGeometry legs;
 };
 
 // One planned foot placement.
@@ -107,6 +147,14 @@ struct GaitSample {
   // Where each sole should be now (stance feet: their placement; swing foot: p_W_swing), W, m.
   Eigen::Vector3d p_W_soleL = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_W_soleR = Eigen::Vector3d::Zero();
+  // The point each foot's load passes through, [left, right], W, m: the sole centre when flat (or
+  // in the air), the centre of its heel or toe edge while it rolls on that edge.
+  std::array<Eigen::Vector2d, 2> p_W_load{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  // Sole pitch to the floor per foot [left, right], toe up +, rad, and its first two time
+  // derivatives (rad/s, rad/s²). Zero for flat feet.
+  std::array<double, 2> pitch{0.0, 0.0}, pitch_rate{0.0, 0.0}, pitch_acc{0.0, 0.0};
+  // Pelvis-origin height the legs allow (hip_from_legs), W z: m, m/s, m/s²; zero otherwise.
+  double z_W_hip = 0.0, vz_W_hip = 0.0, az_W_hip = 0.0;
 };
 
 // A precomputed walk. Build once (allocates), then sample every tick (does not allocate).
@@ -149,8 +197,22 @@ class GaitPlan {
   Eigen::Vector2d zmpReference(const Phase& phase) const noexcept;
   // Feet at a phase: support, sole references and the swing trajectory.
   void feetAt(const Phase& phase, GaitSample& out) const noexcept;
+  // The paper's flat feet at a phase: both flat, the swing sole in the air and level.
+  void flatFeetAt(const Phase& phase, GaitSample& out) const noexcept;
+  // Rolling feet (foot_roll) at a phase: each foot's heel, flat or toe phase and sole pitch, the
+  // swing sole moving from its toe-off pose to its heel-strike pose, and the load points.
+  void rollingFeetAt(const Phase& phase, GaitSample& out) const noexcept;
+  // Reference ZMP of rolling feet: heel to toe under each stance sole, toe to heel between them.
+  Eigen::Vector2d rollingZmpReference(const Phase& phase) const noexcept;
+  // Pitch of the swing sole at the liftoff and touchdown of step k (1-based), toe up +, rad.
+  double liftoffPitch(int k) const noexcept;
+  double touchdownPitch(int k) const noexcept;
   // COM at t (s) from the stored samples (exact constant-jerk interpolation).
   void comAt(double t, GaitSample& out) const noexcept;
+  // Plans the hip height from the legs (hip_from_legs) on the COM samples.
+  void planHipHeight();
+  // Hip height at t (s) from its samples (linear between them).
+  void hipAt(double t, GaitSample& out) const noexcept;
 
   GaitParams params_;
   std::vector<Footstep> footsteps_;
@@ -164,6 +226,8 @@ class GaitPlan {
   double ss_time_ = 0.0;
   // Horizontal COM samples every plan_dt: position, velocity, acceleration, W.
   std::vector<Eigen::Vector2d> com_p_, com_v_, com_a_;
+  // Hip-height samples every plan_dt (hip_from_legs): position, velocity, acceleration, W z.
+  std::vector<double> hip_z_, hip_v_, hip_a_;
   double duration_ = 0.0;
 };
 

@@ -81,25 +81,34 @@ double fillRelative(const robot::RobotView& robot, const TaskSpec& task, const T
   return e.norm();
 }
 
-// A body or site orientation: rotation-vector error to R_d, desired ω and ω̇ zero.
+// A body or site orientation on W axes: rotation-vector error to R_d, desired ω and ω̇ from the
+// target. J6 holds the 3-row angular Jacobian before the task's rows are picked.
 double fillOrientation(const robot::RobotView& robot, const TaskSpec& task, const TaskTarget& target, double kp,
                        double kd, Eigen::Ref<Eigen::MatrixXd> J6, Eigen::Ref<Eigen::MatrixXd> J,
                        Eigen::Ref<Eigen::VectorXd> Jdqd, Eigen::Ref<Eigen::VectorXd> xdd_ref) {
   Eigen::Matrix3d R;
+  Eigen::Vector3d bias;
   if (task.site >= 0) {
     robot.siteJacobian(task.site, J6);
-    J = J6.bottomRows<3>();
     R = robot.R_W_site(task.site);
-    Jdqd = robot.siteBiasAcceleration(task.site).tail<3>();
+    bias = robot.siteBiasAcceleration(task.site).tail<3>();
   } else {
-    robot.bodyAngularJacobian(task.body, J);
+    robot.bodyAngularJacobian(task.body, J6.bottomRows<3>());
     R = robot.R_W_body(task.body);
-    Jdqd = robot.bodyBiasAcceleration(task.body).tail<3>();
+    bias = robot.bodyBiasAcceleration(task.body).tail<3>();
   }
   const Eigen::Vector3d e = orientationError(target.R, R);
-  const Eigen::Vector3d omega = J * robot.qvel();
-  xdd_ref = kp * e - kd * omega;
-  return e.norm();
+  const int rows = static_cast<int>(task.axes.size());
+  double err2 = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    const int axis = task.axes[i];
+    J.row(i) = J6.row(3 + axis);
+    const double omega = J.row(i).dot(robot.qvel());
+    Jdqd[i] = bias[axis];
+    xdd_ref[i] = target.a[i] + kd * (target.v[i] - omega) + kp * e[axis];
+    err2 += e[axis] * e[axis];
+  }
+  return std::sqrt(err2);
 }
 
 // Actuated joint angles: one row per joint, J̇q̇ = 0.
@@ -125,20 +134,20 @@ int taskRows(const TaskSpec& task) {
   switch (task.kind) {
     case TaskKind::Com: return static_cast<int>(task.axes.size());
     case TaskKind::Position: return task.relative_body >= 0 ? 3 : static_cast<int>(task.axes.size());
-    case TaskKind::Orientation: return 3;
+    case TaskKind::Orientation: return static_cast<int>(task.axes.size());
     case TaskKind::Joint: return static_cast<int>(task.joints.size());
   }
   return 0;
 }
 
 bool taskActive(const TaskSpec& task, const ContactSet& contacts) {
-  return task.only_while_foot_free < 0 || contacts[task.only_while_foot_free].type == ContactType::None;
+  return task.foot < 0 || contacts[task.foot].type == task.foot_contact;
 }
 
 TaskTarget makeTarget(const TaskSpec& task) {
-  const int rows = task.kind == TaskKind::Orientation ? 0 : taskRows(task);
+  const int rows = taskRows(task);
   TaskTarget t;
-  t.x = Eigen::VectorXd::Zero(rows);
+  t.x = Eigen::VectorXd::Zero(task.kind == TaskKind::Orientation ? 0 : rows);
   t.v = Eigen::VectorXd::Zero(rows);
   t.a = Eigen::VectorXd::Zero(rows);
   return t;

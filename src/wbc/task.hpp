@@ -16,7 +16,7 @@ namespace armswing::wbc {
 //   Com          the whole-body COM, on the W axes `axes`;
 //   Position     a body origin or site, on the W axes `axes`; with `relative_body` ≥ 0 it holds
 //                the frame at a point fixed in that body (all three W axes);
-//   Orientation  a body or site frame (3 rows, rotation vector in W);
+//   Orientation  a body or site frame, on the W axes `axes` of the rotation vector (rad);
 //   Joint        actuated joints `joints` (one row each, rad).
 enum class TaskKind { Com, Position, Orientation, Joint };
 
@@ -30,16 +30,18 @@ struct TaskSpec {
   int body = -1, site = -1;
   // Position: the body whose frame carries the target point (−1: the target is in W).
   int relative_body = -1;
-  // Com, Position: the W axes it controls (0 x, 1 y, 2 z), in row order.
+  // Com, Position, Orientation: the W axes it controls (0 x, 1 y, 2 z), in row order.
   std::vector<int> axes{0, 1, 2};
   // Joint: the actuated joint indices it controls, in row order.
   std::vector<int> joints;
-  // −1: active in every contact set; 0 (left) or 1 (right): only while that foot has no contact
-  // (a swing-foot task).
-  int only_while_foot_free = -1;
+  // −1: active in every contact set; 0 (left) or 1 (right): only while that foot's contact is of
+  // type `foot_contact` (None: a swing-foot task; Line5: while the foot rolls on an edge).
+  int foot = -1;
+  // The contact type of `foot` in which the task is active.
+  ContactType foot_contact = ContactType::None;
 };
 
-// Rows of a task: axes (Com, Position), 3 (Orientation) or joints (Joint).
+// Rows of a task: axes (Com, Position, Orientation; 3 for a relative Position) or joints (Joint).
 int taskRows(const TaskSpec& task);
 
 // True if the task is active in contact set `contacts`.
@@ -50,7 +52,7 @@ struct TaskTarget {
   // Com, Position, Joint: x_d, ẋ_d, ẍ_d (rows; m or rad and their rates). Position relative to a
   // body: x_d is the target point in that body's frame (3, m); ẋ_d and ẍ_d are unused (zero).
   Eigen::VectorXd x, v, a;
-  // Orientation: R_d (the desired ω and ω̇ are zero).
+  // Orientation: R_d; v and a then hold the desired ω and ω̇ on the task's axes (rad/s, rad/s²).
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
 };
 
@@ -58,7 +60,7 @@ struct TaskTarget {
 TaskTarget makeTarget(const TaskSpec& task);
 
 // Writes the task's rows: J (rows×n), J̇q̇ (rows) and ẍ_ref = ẍ_d + kd (ẋ_d − ẋ) + kp (x_d − x)
-// (rows; orientation: kp e − kd ω). Returns the norm of the error (m or rad). `J6` is 6×n scratch.
+// (rows; orientation: ω̇_d + kd (ω_d − ω) + kp e on its axes). Returns the norm of the error (m or rad). `J6` is 6×n scratch.
 // Allocation-free.
 double fillTask(const robot::RobotView& robot, const TaskSpec& task, const TaskTarget& target, double kp, double kd,
                 Eigen::Ref<Eigen::MatrixXd> J6, Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::VectorXd> Jdqd,

@@ -73,8 +73,8 @@ TEST(ArmConditions, EveryConditionTicksWithEveryFootMomentCondition) {
       WalkSession session(loadConfig(preset, {"arms.task=" + arms, std::string("control.foot_moment=") + moment}));
       // The paper's tasks, then the condition's.
       const std::vector<wbc::TaskSpec>& tasks = session.controller().tasks();
-      ASSERT_EQ(tasks.size(), kPaperTaskCount + task_names.size());
-      for (size_t i = 0; i < task_names.size(); ++i) EXPECT_EQ(tasks[kPaperTaskCount + i].name, task_names[i]);
+      ASSERT_EQ(tasks.size(), kWalkTaskCount + task_names.size());
+      for (size_t i = 0; i < task_names.size(); ++i) EXPECT_EQ(tasks[kWalkTaskCount + i].name, task_names[i]);
       // Through quiet standing into the first single support.
       while (session.tick() == SessionStatus::Running && session.record().time < 2.1) {
       }

@@ -58,7 +58,7 @@ inline std::unique_ptr<wbc::WholeBodyController> makePaperController(const robot
                                                                      const Eigen::VectorXd& torque_limit,
                                                                      const Eigen::VectorXd& range_margin,
                                                                      const wbc::Gains& gains = {}) {
-  return std::make_unique<wbc::WholeBodyController>(view, experiment::paperTasks(f), allNamedContactSets(f),
+  return std::make_unique<wbc::WholeBodyController>(view, experiment::walkTasks(f), allNamedContactSets(f),
                                                     f.sole_site, q_nominal, torque_limit, range_margin, gains);
 }
 

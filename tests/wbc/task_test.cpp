@@ -53,8 +53,8 @@ std::vector<KindCase> kindCases(const mjModel* m, const experiment::WalkFrames& 
                    [elbow, shoulder](const robot::RobotView& v) {
                      return Eigen::VectorXd(Eigen::Vector2d(v.data()->qpos[7 + elbow], v.data()->qpos[7 + shoulder]));
                    }});
-  cases.push_back({"torso_ori", {"chest", wbc::TaskKind::Orientation, f.torso, -1, -1, {}, {}, -1}, {}, {}});
-  cases.push_back({"sole_ori", {"sole_ori", wbc::TaskKind::Orientation, -1, f.sole_site[1], -1, {}, {}, -1}, {}, {}});
+  cases.push_back({"torso_ori", {"chest", wbc::TaskKind::Orientation, f.torso, -1, -1, {0, 1, 2}, {}, -1}, {}, {}});
+  cases.push_back({"sole_ori", {"sole_ori", wbc::TaskKind::Orientation, -1, f.sole_site[1], -1, {0, 1, 2}, {}, -1}, {}, {}});
   for (KindCase& c : cases) {
     c.target = wbc::makeTarget(c.task);
     if (c.task.relative_body >= 0) c.target.x = r_d;

@@ -1,0 +1,138 @@
+// Rolling feet: heel strike with the sole toe-up, foot flat, heel rise and toe-off, and the
+// reference ZMP that runs from heel to toe under each stance sole (GaitParams::foot_roll).
+//
+// Step k's double support: the foot that landed at the end of step k−1 is on its heel for the
+// first heel_contact of it, rolling down to flat; the foot about to swing is on its toe. Its single
+// support: the stance sole is flat until heel_rise of it, then on its toe (except in the closing
+// step, where the feet come to rest side by side). The toe ramp runs from heel rise to liftoff.
+// The first step lifts a flat foot and the closing step lands one. Feet face W +x.
+#include <algorithm>
+#include <cmath>
+
+#include "gait/gait_plan.hpp"
+#include "gait/profiles.hpp"
+
+namespace armswing::gait {
+
+namespace {
+
+// Fraction of the swing by which the swing sole has reached its heel-strike pitch.
+constexpr double kSwingPitchDone = 0.85;
+
+// Pitch θ0 + (θ1 − θ0)·minJerk(elapsed/duration) and its rates into slot `foot` of `out`.
+void pitchRamp(double theta0_rad, double theta1_rad, double elapsed_s, double duration_s, int foot,
+               GaitSample& out) noexcept {
+  const Profile s = minJerk(elapsed_s / duration_s);
+  const double span = theta1_rad - theta0_rad;
+  out.pitch[foot] = theta0_rad + span * s.value;
+  out.pitch_rate[foot] = span * s.d_dtau / duration_s;
+  out.pitch_acc[foot] = span * s.d2_dtau2 / (duration_s * duration_s);
+}
+
+// Sole centre of a sole pitched by theta (toe up +) that pivots on its edge at p_W_edge, W, m.
+// `toward_centre`: +1 from the heel edge, −1 from the toe edge.
+Eigen::Vector3d soleCentreFromEdge(const Eigen::Vector3d& p_W_edge, double theta_rad, double half_length_m,
+                                   double toward_centre) noexcept {
+  return p_W_edge + toward_centre * half_length_m * Eigen::Vector3d(std::cos(theta_rad), 0.0, std::sin(theta_rad));
+}
+
+}  // namespace
+
+double GaitPlan::liftoffPitch(int k) const noexcept { return k == 1 ? 0.0 : -params_.toe_off_pitch; }
+
+double GaitPlan::touchdownPitch(int k) const noexcept { return k == params_.steps ? 0.0 : params_.heel_strike_pitch; }
+
+void GaitPlan::rollingFeetAt(const Phase& phase, GaitSample& out) const noexcept {
+  const GaitParams& p = params_;
+  const double half_L = 0.5 * p.foot_length;
+  const Eigen::Vector3d x_half(half_L, 0.0, 0.0);
+  out.step_index = phase.index;
+  out.contacts.foot = {FootPhase::Flat, FootPhase::Flat};
+  out.pitch = out.pitch_rate = out.pitch_acc = {0.0, 0.0};
+  out.v_W_swing.setZero();
+  out.a_W_swing.setZero();
+  std::array<Eigen::Vector3d, 2> p_W_sole{p.p_W_soleL0, p.p_W_soleR0};
+  out.p_W_swing = p_W_liftoff_.front();
+  const int k = phase.index;
+  if (k > 0) {
+    const bool resting = k > p.steps;
+    const auto i = static_cast<std::size_t>(resting ? p.steps - 1 : k - 1);
+    const Footstep& step = footsteps_[i];
+    const int swing = step.left ? 0 : 1, stance = 1 - swing;
+    p_W_sole[stance] = p_W_stance_[i];
+    p_W_sole[swing] = resting ? step.p_W_sole : p_W_liftoff_[i];
+    out.p_W_swing = p_W_sole[swing];
+    // The toe ramp: from heel rise in single support to the end of the next double support.
+    const double toe_ramp_s = (1.0 - p.heel_rise) * ss_time_ + ds_time_;
+    if (!resting && phase.blending && k >= 2) {
+      if (phase.tau < p.heel_contact) {
+        out.contacts.foot[stance] = FootPhase::Heel;
+        pitchRamp(p.heel_strike_pitch, 0.0, phase.tau * ds_time_, p.heel_contact * ds_time_, stance, out);
+      }
+      out.contacts.foot[swing] = FootPhase::Toe;
+      pitchRamp(0.0, -p.toe_off_pitch, (1.0 - p.heel_rise) * ss_time_ + phase.tau * ds_time_, toe_ramp_s, swing, out);
+    }
+    if (phase.single) {
+      out.contacts.foot[swing] = FootPhase::None;
+      if (k < p.steps && phase.tau >= p.heel_rise) {
+        out.contacts.foot[stance] = FootPhase::Toe;
+        pitchRamp(0.0, -p.toe_off_pitch, (phase.tau - p.heel_rise) * ss_time_, toe_ramp_s, stance, out);
+      }
+      // Swing: the sole centre from its toe-off pose to its heel-strike pose, lifted by the bump;
+      // the pitch from liftoff to touchdown over the first kSwingPitchDone of the swing.
+      const double theta_lo = liftoffPitch(k), theta_td = touchdownPitch(k);
+      const Eigen::Vector3d p_start = soleCentreFromEdge(p_W_liftoff_[i] + x_half, theta_lo, half_L, -1.0);
+      const Eigen::Vector3d p_end = soleCentreFromEdge(step.p_W_sole - x_half, theta_td, half_L, 1.0);
+      const Eigen::Vector3d delta_W = p_end - p_start;
+      const Profile s = swingAdvance(phase.tau);
+      const Profile b = swingBump(phase.tau);
+      const double ss = ss_time_, h = p.swing_height;
+      out.p_W_swing = p_start + s.value * delta_W;
+      out.p_W_swing.z() += h * b.value;
+      out.v_W_swing = delta_W * (s.d_dtau / ss);
+      out.v_W_swing.z() += h * b.d_dtau / ss;
+      out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
+      out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
+      pitchRamp(theta_lo, theta_td, phase.tau * ss, kSwingPitchDone * ss, swing, out);
+      p_W_sole[swing] = out.p_W_swing;
+    }
+  }
+  // Load points and the sole centres of feet on an edge (which pivot on the edge's planned place).
+  for (int foot = 0; foot < 2; ++foot) {
+    const FootPhase phase_f = out.contacts.foot[foot];
+    out.p_W_load[foot] = p_W_sole[foot].head<2>();
+    if (phase_f == FootPhase::Heel || phase_f == FootPhase::Toe) {
+      const double side = phase_f == FootPhase::Heel ? -1.0 : 1.0;
+      const Eigen::Vector3d p_W_edge = p_W_sole[foot] + side * x_half;
+      out.p_W_load[foot] = p_W_edge.head<2>();
+      p_W_sole[foot] = soleCentreFromEdge(p_W_edge, out.pitch[foot], half_L, -side);
+    }
+  }
+  out.p_W_soleL = p_W_sole[0];
+  out.p_W_soleR = p_W_sole[1];
+}
+
+Eigen::Vector2d GaitPlan::rollingZmpReference(const Phase& phase) const noexcept {
+  const GaitParams& p = params_;
+  const double half_L = 0.5 * p.foot_length;
+  const auto support = [&](int k) { return p_W_support_[static_cast<std::size_t>(k)]; };
+  // Where the ZMP enters sole k from its heel, and its toe edge.
+  const auto heelIn = [&](int k) { return Eigen::Vector2d(support(k) + Eigen::Vector2d(-half_L + p.heel_zmp_margin * p.foot_length, 0.0)); };
+  const auto toe = [&](int k) { return Eigen::Vector2d(support(k) + Eigen::Vector2d(half_L, 0.0)); };
+  const auto lerp = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, double s) -> Eigen::Vector2d {
+    return a + s * (b - a);
+  };
+  const int k = phase.index;
+  if (phase.single) {
+    if (k < p.steps) return lerp(heelIn(k), toe(k), std::min(phase.tau / p.heel_rise, 1.0));
+    return lerp(heelIn(k), support(k), phase.tau);
+  }
+  if (phase.blending) {
+    if (k == 1) return lerp(support(0), heelIn(1), phase.tau);
+    if (k <= p.steps) return lerp(toe(k - 1), heelIn(k), phase.tau);
+    return lerp(support(p.steps), support(p.steps + 1), phase.tau);
+  }
+  return support(k);
+}
+
+}  // namespace armswing::gait

@@ -1,0 +1,113 @@
+// Hip height from the legs (GaitParams::hip_from_legs): the pelvis as high as the legs on the
+// ground reach with their knees bent to legs.knee_flex_rad, never above standing, smoothed from
+// below so the plan never asks a leg for more than that reach.
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <cstdio>
+#include <cstdlib>
+
+#include "gait/gait_plan.hpp"
+
+namespace armswing::gait {
+
+namespace {
+
+// Fraction of the swing after which the swing leg, coming down to land, limits the hip height.
+constexpr double kLandingReach = 0.7;
+// Fraction of the swing before which the swing leg, leaving its toe-off pose behind the body, limits
+// the hip height, with its knee bent by kSwingKneeFlex_rad (people's swing knee reaches 60°).
+constexpr double kLiftoffReach = 0.3;
+constexpr double kSwingKneeFlex_rad = 1.05;
+// Half-width of each of the three moving averages that smooth the hip height, s.
+constexpr double kSmoothingHalfWidth_s = 0.04;
+
+// Moving minimum (erosion) of v over ±h samples.
+std::vector<double> movingMin(const std::vector<double>& v, int h) {
+  const int n = static_cast<int>(v.size());
+  std::vector<double> out(v.size());
+  for (int k = 0; k < n; ++k) {
+    double m = v[static_cast<std::size_t>(k)];
+    for (int j = std::max(0, k - h); j <= std::min(n - 1, k + h); ++j) m = std::min(m, v[static_cast<std::size_t>(j)]);
+    out[static_cast<std::size_t>(k)] = m;
+  }
+  return out;
+}
+
+// Moving average of v over ±h samples (the window shrinks at the ends).
+std::vector<double> movingAverage(const std::vector<double>& v, int h) {
+  const int n = static_cast<int>(v.size());
+  std::vector<double> out(v.size());
+  for (int k = 0; k < n; ++k) {
+    double sum = 0.0;
+    const int lo = std::max(0, k - h), hi = std::min(n - 1, k + h);
+    for (int j = lo; j <= hi; ++j) sum += v[static_cast<std::size_t>(j)];
+    out[static_cast<std::size_t>(k)] = sum / (hi - lo + 1);
+  }
+  return out;
+}
+
+// Central differences of v (one-sided at the ends), per dt.
+std::vector<double> derivative(const std::vector<double>& v, double dt) {
+  const std::size_t n = v.size();
+  std::vector<double> out(n, 0.0);
+  if (n < 2) return out;
+  for (std::size_t k = 1; k + 1 < n; ++k) out[k] = (v[k + 1] - v[k - 1]) / (2.0 * dt);
+  out[0] = (v[1] - v[0]) / dt;
+  out[n - 1] = (v[n - 1] - v[n - 2]) / dt;
+  return out;
+}
+
+}  // namespace
+
+void GaitPlan::planHipHeight() {
+  const GaitParams& p = params_;
+  const LegGeometry& g = p.legs;
+  // Squared hip-ankle reach with the knee bent by kappa (law of cosines).
+  const auto reach2 = [&](double kappa_rad) {
+    return g.thigh_m * g.thigh_m + g.shank_m * g.shank_m + 2.0 * g.thigh_m * g.shank_m * std::cos(kappa_rad);
+  };
+  std::vector<double> z(com_p_.size());
+  GaitSample s;
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    const Phase phase = phaseAt(std::min(static_cast<double>(k) * p.plan_dt, duration_));
+    feetAt(phase, s);
+    const Eigen::Vector2d p_W_pelvis = com_p_[k] + g.p_com_to_pelvis;
+    double z_max = g.z_W_pelvis_stand;
+    for (int foot = 0; foot < 2; ++foot) {
+      const bool swinging = s.contacts.foot[foot] == FootPhase::None;
+      const bool landing = phase.single && phase.tau >= kLandingReach;
+      const bool leaving = phase.single && phase.tau < kLiftoffReach;
+      if (swinging && !landing && !leaving) continue;
+      const Eigen::Vector3d& p_W_sole = foot == 0 ? s.p_W_soleL : s.p_W_soleR;
+      const Eigen::Vector3d p_W_ankle =
+          p_W_sole + Eigen::AngleAxisd(-s.pitch[foot], Eigen::Vector3d::UnitY()) * g.p_sole_to_ankle;
+      const Eigen::Vector2d p_W_hip = p_W_pelvis + Eigen::Vector2d(0.0, (foot == 0 ? 1.0 : -1.0) * g.hip_half_width_m);
+      const double d2 = (p_W_hip - p_W_ankle.head<2>()).squaredNorm();
+      // A leg on its toe bends its knee as the heel rises, to knee_flex_toe_off_rad at toe-off.
+      double kappa = swinging && leaving ? kSwingKneeFlex_rad : g.knee_flex_rad;
+      if (s.contacts.foot[foot] == FootPhase::Toe && p.toe_off_pitch > 0.0)
+        kappa += (g.knee_flex_toe_off_rad - g.knee_flex_rad) * std::clamp(-s.pitch[foot] / p.toe_off_pitch, 0.0, 1.0);
+      z_max = std::min(z_max, p_W_ankle.z() + std::sqrt(std::max(reach2(kappa) - d2, 0.0)));
+    }
+    z[k] = z_max;
+  }
+  // Erode over the three averages' combined reach, so the smoothed height stays below z.
+  const int h = std::max(1, static_cast<int>(std::lround(kSmoothingHalfWidth_s / p.plan_dt)));
+  hip_z_ = movingAverage(movingAverage(movingAverage(movingMin(z, 3 * h), h), h), h);
+  hip_v_ = derivative(hip_z_, p.plan_dt);
+  hip_a_ = derivative(hip_v_, p.plan_dt);
+}
+
+void GaitPlan::hipAt(double t, GaitSample& out) const noexcept {
+  if (hip_z_.size() < 2) return;
+  const double dt = params_.plan_dt;
+  const auto i = static_cast<std::size_t>(std::clamp(static_cast<int>(t / dt), 0, static_cast<int>(hip_z_.size()) - 2));
+  const double s = std::clamp(t / dt - static_cast<double>(i), 0.0, 1.0);
+  out.z_W_hip = hip_z_[i] + s * (hip_z_[i + 1] - hip_z_[i]);
+  out.vz_W_hip = hip_v_[i] + s * (hip_v_[i + 1] - hip_v_[i]);
+  out.az_W_hip = hip_a_[i] + s * (hip_a_[i + 1] - hip_a_[i]);
+}
+
+}  // namespace armswing::gait
