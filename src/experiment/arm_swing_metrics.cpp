@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace armswing::experiment {
 
@@ -49,6 +50,8 @@ ArmSwingAccumulator::ArmSwingAccumulator(int steps, long sample_every)
     : first_step_(3), last_step_(steps - 2), sample_every_(std::max(1L, sample_every)) {
   for (auto* v : {&shoulder_l_, &shoulder_r_, &hip_l_, &hip_r_}) v->reserve(20000);
   sample_step_.reserve(20000);
+  angle_min_.fill(std::numeric_limits<double>::infinity());
+  angle_max_.fill(-std::numeric_limits<double>::infinity());
 }
 
 void ArmSwingAccumulator::add(const TickRecord& r) {
@@ -83,6 +86,10 @@ void ArmSwingAccumulator::add(const TickRecord& r) {
     hip_l_.push_back(r.hip_flex[0] * kRadToDeg);
     hip_r_.push_back(r.hip_flex[1] * kRadToDeg);
     sample_step_.push_back(r.step_index);
+    for (int k = 0; k < kBodyAngleCount; ++k) {
+      angle_min_[k] = std::min(angle_min_[k], r.angles[k] * kRadToDeg);
+      angle_max_[k] = std::max(angle_max_[k], r.angles[k] * kRadToDeg);
+    }
   }
 }
 
@@ -105,7 +112,14 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
     m.corr_shoulders = m.corr_shoulder_l_hip_r = m.corr_shoulder_r_hip_l = nan;
     m.corr_shoulder_l_hip_l = m.corr_shoulder_r_hip_r = nan;
     m.moment_z_rms = m.moment_z_peak = m.moment_z_pred_rms = nan;
+    m.angle_min.fill(nan), m.angle_max.fill(nan), m.angle_range.fill(nan);
   } else {
+    for (int k = 0; k < kBodyAngleCount; ++k) {
+      const bool sampled = angle_min_[k] <= angle_max_[k];
+      m.angle_min[k] = sampled ? angle_min_[k] : nan;
+      m.angle_max[k] = sampled ? angle_max_[k] : nan;
+      m.angle_range[k] = sampled ? angle_max_[k] - angle_min_[k] : nan;
+    }
     m.shoulder_range_l = range(shoulder_l_);
     m.shoulder_range_r = range(shoulder_r_);
     m.corr_shoulders = correlation(shoulder_l_, shoulder_r_);

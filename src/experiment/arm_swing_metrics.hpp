@@ -1,6 +1,7 @@
 // The paper's measures of a walk, over its steady state (steps 3 … N−2: the first two and the
 // last two steps are excluded): arm swing (shoulder flexion ranges and correlations), the stance
-// foot's measured vertical moment in single support, and stance-foot yaw slip.
+// foot's measured vertical moment in single support, stance-foot yaw slip, and the steady-state
+// extent of the other logged joint angles (body_angles.hpp).
 #pragma once
 
 #include <string>
@@ -39,6 +40,9 @@ struct ArmSwingMetrics {
   // Stance-foot yaw slip over the whole walk: the largest turn about W z of a stance foot during
   // one single support, and the sum over all single supports, deg.
   double yaw_slip_max = 0.0, yaw_slip_total = 0.0;
+  // Each body angle's (body_angles.hpp) smallest and largest value and its range (max − min) over
+  // the steady-state samples the shoulder flexion range uses, deg, indexed by BodyAngle.
+  BodyAngles angle_min{}, angle_max{}, angle_range{};
 };
 
 // Accumulates the metrics tick by tick.
@@ -65,6 +69,8 @@ class ArmSwingAccumulator {
   int last_step_seen_ = 0;
   double mz_sum2_ = 0.0, mz_peak_ = 0.0, mz_pred_sum2_ = 0.0;
   long mz_count_ = 0;
+  // Smallest and largest steady-state sample of each body angle, deg (±∞ before the first).
+  BodyAngles angle_min_, angle_max_;
   // Single-support bookkeeping for yaw slip: the stance foot of the previous tick (0 left,
   // 1 right; −1 double support) and the stance foot's yaw at the start of the current single
   // support (rad).

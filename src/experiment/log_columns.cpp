@@ -24,6 +24,9 @@ const wbc::ControlResult& ctl(const TickRecord& r) { return *r.control; }
 // Error of a paper task (m or rad; 0 while inactive).
 double taskError(const TickRecord& r, PaperTask task) { return r.control->task_error[task]; }
 
+// One of the record's body angles, deg.
+double angle(const TickRecord& r, BodyAngle which) { return r.angles[which] * kRadToDeg; }
+
 using R = const TickRecord&;
 
 // The table. Frames: W (x forward, y left, z up); angles in degrees; the sole centre is each
@@ -94,6 +97,38 @@ const std::array kColumns = {
               [](R r) { return r.f_W_push.x(); }},
     LogColumn{"push_y", "N", "external push on the perturb.body, W y (0 outside the push)", 1,
               [](R r) { return r.f_W_push.y(); }},
+    LogColumn{"contact_l", "–", "left foot's planned contact phase: none, heel, flat or toe", 0, nullptr,
+              [](R r) { return gait::toString(r.contacts.foot[0]); }},
+    LogColumn{"contact_r", "–", "right foot's planned contact phase: none, heel, flat or toe", 0, nullptr,
+              [](R r) { return gait::toString(r.contacts.foot[1]); }},
+    LogColumn{"knee_flex_l", "deg", "left knee flexion (joint knee_l), flexion positive (shank back)", 4,
+              [](R r) { return angle(r, kKneeFlexL); }},
+    LogColumn{"knee_flex_r", "deg", "right knee flexion (joint knee_r), flexion positive (shank back)", 4,
+              [](R r) { return angle(r, kKneeFlexR); }},
+    LogColumn{"ankle_flex_l", "deg", "left ankle flexion (joint ankle_flex_l), dorsiflexion (toe up) positive", 4,
+              [](R r) { return angle(r, kAnkleFlexL); }},
+    LogColumn{"ankle_flex_r", "deg", "right ankle flexion (joint ankle_flex_r), dorsiflexion (toe up) positive", 4,
+              [](R r) { return angle(r, kAnkleFlexR); }},
+    LogColumn{"foot_l_pitch", "deg", "left sole's pitch to the floor, asin(x_W_foot·z), toe up positive", 4,
+              [](R r) { return angle(r, kFootPitchL); }},
+    LogColumn{"foot_r_pitch", "deg", "right sole's pitch to the floor, asin(x_W_foot·z), toe up positive", 4,
+              [](R r) { return angle(r, kFootPitchR); }},
+    LogColumn{"shoulder_abd_l", "deg", "left shoulder abduction (−shoulder_add_l), arm away from the side positive",
+              4, [](R r) { return angle(r, kShoulderAbdL); }},
+    LogColumn{"shoulder_abd_r", "deg", "right shoulder abduction (−shoulder_add_r), arm away from the side positive",
+              4, [](R r) { return angle(r, kShoulderAbdR); }},
+    LogColumn{"shoulder_rot_l", "deg", "left shoulder rotation (shoulder_rot_l), internal rotation positive", 4,
+              [](R r) { return angle(r, kShoulderRotL); }},
+    LogColumn{"shoulder_rot_r", "deg", "right shoulder rotation (shoulder_rot_r), internal rotation positive", 4,
+              [](R r) { return angle(r, kShoulderRotR); }},
+    LogColumn{"elbow_flex_l", "deg", "left elbow flexion (joint elbow_l), flexion positive (forearm forward)", 4,
+              [](R r) { return angle(r, kElbowFlexL); }},
+    LogColumn{"elbow_flex_r", "deg", "right elbow flexion (joint elbow_r), flexion positive (forearm forward)", 4,
+              [](R r) { return angle(r, kElbowFlexR); }},
+    LogColumn{"pelvis_yaw", "deg", "pelvis yaw about W z (atan2 of its x axis), turning left positive", 4,
+              [](R r) { return angle(r, kPelvisYaw); }},
+    LogColumn{"chest_yaw", "deg", "chest (torso body) yaw about W z (atan2 of its x axis), turning left positive", 4,
+              [](R r) { return angle(r, kChestYaw); }},
 };
 
 }  // namespace

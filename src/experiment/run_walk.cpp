@@ -203,6 +203,22 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
   s.warnings = sim::takeMujocoWarnings();
 }
 
+// One extent of the body angles as JSON, {knee_flex: {left, right}, …, pelvis_yaw: value, …}, deg;
+// null where there is no valid value.
+nlohmann::ordered_json angleJson(const BodyAngles& deg) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  const auto& names = bodyAngleNames();
+  for (int k = 0; k < kBodyAngleCount; ++k) {
+    const nlohmann::ordered_json v = std::isfinite(deg[k]) ? nlohmann::ordered_json(deg[k]) : nullptr;
+    if (names[k].side < 0) {
+      j[names[k].joint] = v;
+    } else {
+      j[names[k].joint][names[k].side == 0 ? "left" : "right"] = v;
+    }
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string toJson(const RunSummary& s) {
@@ -254,6 +270,9 @@ std::string toJson(const RunSummary& s) {
        {{"left_vs_hip_left", measure(a.corr_shoulder_l_hip_l)}, {"right_vs_hip_right", measure(a.corr_shoulder_r_hip_r)}}},
       {"stance_moment_z_Nm",
        {{"rms", measure(a.moment_z_rms)}, {"peak", measure(a.moment_z_peak)}, {"rms_predicted", measure(a.moment_z_pred_rms)}}}};
+  j["steady_state"]["joint_range_deg"] = angleJson(a.angle_range);
+  j["steady_state"]["joint_min_deg"] = angleJson(a.angle_min);
+  j["steady_state"]["joint_max_deg"] = angleJson(a.angle_max);
   j["stance_yaw_slip_deg"] = {{"max", a.yaw_slip_max}, {"total", a.yaw_slip_total}};
   j["mujoco_warnings"] = s.warnings;
   return j.dump(2) + "\n";

@@ -62,6 +62,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
   foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
+  angle_probe_ = BodyAngleProbe(m);
 }
 
 void WalkSession::setUpPush(const mjModel* m) {
@@ -154,6 +155,7 @@ SessionStatus WalkSession::tick() {
     r.wrench_pred[f] = res.wrench_pred[f];
   }
   r.z_W_pelvis = d->qpos[2];
+  angle_probe_.measure(*robot_, r.angles);
   r.control = &res;
 
   // The push, at the body's centre of mass (MuJoCo's xfrc_applied acts there), over

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "experiment/arm_condition.hpp"
+#include "experiment/body_angles.hpp"
 #include "experiment/config.hpp"
 #include "experiment/walk_plan.hpp"
 #include "experiment/walk_tasks.hpp"
@@ -42,6 +43,9 @@ struct TickRecord {
   double z_W_pelvis = 0.0;
   // Shoulder and hip flexion [left, right], rad, forward positive.
   std::array<double, 2> shoulder_flex{0.0, 0.0}, hip_flex{0.0, 0.0};
+  // Knee, ankle, foot pitch, shoulder abduction and rotation, elbow, pelvis and chest yaw, rad
+  // (signs in body_angles.hpp).
+  BodyAngles angles{};
   // Measured ground wrench on each foot (sim/ §6).
   std::array<sim::FootWrench, 2> wrench_meas;
   // Predicted wrench (controller, eq. 3) on each foot.
@@ -137,6 +141,8 @@ class WalkSession {
   Eigen::Vector3d f_W_push_ = Eigen::Vector3d::Zero();
   std::array<int, 2> qadr_shoulder_{}, qadr_hip_{};
   std::array<int, 2> foot_body_{};
+  // The joints and bodies of TickRecord::angles.
+  BodyAngleProbe angle_probe_;
 };
 
 }  // namespace armswing::experiment

@@ -2,7 +2,7 @@
 """Figures of armswing run directories (Park 2008, arm swing in bipedal walking), PNG and SVG.
 
   plots.py walk DIR [--out OUTDIR]                         one walk: com_top_view, shoulder_flexion,
-                                                           stance_moment
+                                                           stance_moment, leg_joints_stride
   plots.py reproduce DIR [--out OUTDIR]                    armswing reproduce output: the walk figures
                                                            of the four runs and free-vs-zero comparisons
   plots.py sweep DIR [DIR ...] [--labels L ...] [--out OUTDIR]
@@ -36,6 +36,8 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
     sys.exit(f"plots.py: needs numpy and matplotlib ({exc}); on Debian: apt-get install "
              f"python3-matplotlib (this interpreter: {sys.executable}{_hint})")
 
+from stride_plots import CONTACT_PHASES, fig_leg_joints_stride  # noqa: E402 (after matplotlib.use)
+
 EXIT_BAD_INPUT = 2
 
 LEFT = "tab:blue"   # left arm / left foot
@@ -50,6 +52,8 @@ CONDITION_COLOUR = {"free": "tab:orange", "zero": "tab:green"}
 WALK_COLUMNS = ["time", "support", "step", "com_x", "com_y", "com_ref_x", "com_ref_y",
                 "foot_l_x", "foot_l_y", "foot_l_z", "foot_r_x", "foot_r_y", "foot_r_z",
                 "shoulder_flex_l", "shoulder_flex_r", "moment_z_l", "moment_z_r"]
+# Text columns besides support, kept as strings when present (contact phases: CONTACT_PHASES).
+CONTACT_COLUMNS = ["contact_l", "contact_r"]
 SWEEP_COLUMNS = ["status", "fell", "shoulder_range_left_deg", "shoulder_range_right_deg",
                  "stance_moment_z_rms_Nm", "yaw_slip_max_deg"]
 REPRODUCE_RUNS = ["static_free", "static_zero", "dynamic_free", "dynamic_zero"]
@@ -77,10 +81,11 @@ class InputError(Exception):
 class Walk:
     """One walk run directory: timeseries columns, support labels, summary and config."""
 
-    def __init__(self, path, data, support, summary, config):
+    def __init__(self, path, data, support, summary, config, text=None):
         self.path = path
-        self.data = data          # column name -> numpy array (every column but support)
+        self.data = data          # column name -> numpy array (every numeric column)
         self.support = support    # numpy array of 'double' | 'left' | 'right'
+        self.text = text or {}    # contact_l / contact_r -> numpy array of CONTACT_PHASES, if logged
         self.summary = summary    # summary.json as a dict ({} when absent)
         self.config = config      # config.yaml flattened: 'gait.type' -> 'dynamic' ({} when absent)
 
@@ -177,9 +182,10 @@ def load_walk(path):
     if bad:
         raise InputError(f"'{ts_path}': column support holds {bad[0]!r} "
                          f"(allowed: double, left, right)")
+    text = read_contacts(ts_path, header, rows)
     data = {}
     for j, name in enumerate(header):
-        if j == i_support:
+        if j == i_support or name in text:
             continue
         try:
             data[name] = np.array([float(row[j]) if row[j].strip() else math.nan for row in rows])
@@ -192,7 +198,22 @@ def load_walk(path):
         raise InputError(f"'{ts_path}': column(s) {', '.join(empty)} hold no numbers")
     summary = read_json(os.path.join(path, "summary.json"))
     config = read_config(os.path.join(path, "config.yaml"))
-    return Walk(path, data, support, summary, config)
+    return Walk(path, data, support, summary, config, text)
+
+
+# The contact phase columns present in a timeseries (name -> numpy array of strings), checked.
+def read_contacts(ts_path, header, rows):
+    text = {}
+    for name in CONTACT_COLUMNS:
+        if name not in header:
+            continue
+        j = header.index(name)
+        text[name] = np.array([row[j].strip() for row in rows])
+        bad = sorted(set(text[name]) - set(CONTACT_PHASES))
+        if bad:
+            raise InputError(f"'{ts_path}': column {name} holds {bad[0]!r} "
+                             f"(allowed: {', '.join(CONTACT_PHASES)})")
+    return text
 
 
 # True when a CSV field parses as a float (or is empty).
@@ -528,8 +549,13 @@ def fig_stance_moment(walk):
     return fig
 
 
+# Leg joints over a stride against a human's (stride_plots.py).
+def fig_leg_joints(walk):
+    return fig_leg_joints_stride(walk, walk_title(walk))
+
+
 WALK_FIGURES = [("com_top_view", fig_com_top_view), ("shoulder_flexion", fig_shoulder_flexion),
-                ("stance_moment", fig_stance_moment)]
+                ("stance_moment", fig_stance_moment), ("leg_joints_stride", fig_leg_joints)]
 
 
 # Writes every walk figure of one walk, names prefixed; returns the paths.
