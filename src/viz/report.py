@@ -201,6 +201,10 @@ def build_page(d, comp, figdir, snapshots, videos):
         for cond in ("free", "zero"):
             parts.append(figure(os.path.join(figdir, f"{gait}_{cond}_com_top_view.png"),
                                 f"{gait} {cond}: top view of the COM path, soles every 0.1 s (m)"))
+        for cond in ("free", "zero"):
+            parts.append(figure(os.path.join(figdir, f"{gait}_{cond}_leg_joints_stride.png"),
+                                f"{gait} {cond}: left knee, ankle and foot pitch (°) over a steady "
+                                f"stride against a human's at 1.32 m/s, both feet's contact phases below"))
     if videos:
         parts.append("<h2>Videos</h2><div class=\"videos\">")
         for run in videos:

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Viz.Plots: src/viz/plots.py draws every figure of a small walk and of tiny sweeps as PNG and
-# SVG, and rejects directories that are not armswing runs with exit status 2 (no traceback).
+# SVG, and rejects directories that are not armswing runs with exit status 2 (no traceback). The
+# leg-joints-over-a-stride figure is drawn with a note for a walk without a steady stride and from
+# the strides of a static walk that has two.
 # Usage: plots_test.sh SOURCE_DIR ARMSWING_BINARY [PYTHON]
 # Exits 77 (CTest: skipped) when no Python 3 with matplotlib is installed.
 set -euo pipefail
@@ -73,9 +75,11 @@ expect_bad_input() {
   echo "  ok rejected ($*): $(head -n 1 "$work/bad.err")"
 }
 
-echo "Viz.Plots: making a walk and two sweeps (gait.steps=4)"
+echo "Viz.Plots: making two walks (gait.steps=4; static, 8 steps) and two sweeps (gait.steps=4)"
 "$bin" walk --config "$config" --set gait.steps=4 --out "$work/walk" > "$work/walk.log" 2>&1 ||
   { cat "$work/walk.log" >&2; fail "armswing walk failed"; }
+"$bin" walk --config "$src/configs/static.yaml" --out "$work/static" > "$work/static.log" 2>&1 ||
+  { cat "$work/static.log" >&2; fail "armswing walk (static) failed"; }
 "$bin" sweep --config "$config" --set gait.steps=4 --set control.foot_moment=limit \
   --vary control.foot_moment_limit=0,20 --out "$work/limit" > "$work/limit.log" 2>&1 ||
   { cat "$work/limit.log" >&2; fail "armswing sweep (foot_moment_limit) failed"; }
@@ -85,7 +89,16 @@ echo "Viz.Plots: making a walk and two sweeps (gait.steps=4)"
 
 echo "Viz.Plots: walk figures"
 run_plots walk walk "$work/walk"
-check_figures "$work/walk/figures" "$work/walk.out" com_top_view shoulder_flexion stance_moment
+check_figures "$work/walk/figures" "$work/walk.out" com_top_view shoulder_flexion stance_moment leg_joints_stride
+# Matplotlib's SVG keeps each text as a comment: the 4-step walk has no steady stride, the note says so.
+grep -q "no complete steady-state stride" "$work/walk/figures/leg_joints_stride.svg" ||
+  fail "leg_joints_stride of a 4-step walk lacks its no-stride note"
+run_plots static walk "$work/static"
+check_figures "$work/static/figures" "$work/static.out" leg_joints_stride
+grep -q "mean of 2 steady stride(s)" "$work/static/figures/leg_joints_stride.svg" ||
+  fail "leg_joints_stride of the static walk does not show its two steady strides"
+grep -q "knee flexion = −knee_angle" "$work/static/figures/leg_joints_stride.svg" ||
+  fail "leg_joints_stride lacks the human knee curve"
 
 echo "Viz.Plots: sweep figures"
 run_plots limit sweep "$work/limit"
@@ -101,6 +114,9 @@ expect_bad_input sweep "$work/walk"                 # a walk, not a sweep
 expect_bad_input reproduce "$work/walk"             # no {static,dynamic}_{free,zero}
 expect_bad_input sweep "$work/limit" "$work/friction"   # two different keys
 expect_bad_input sweep "$work/limit" --labels a b   # two labels, one directory
+cp -r "$work/static" "$work/bad_contact"
+sed -i '2s/,flat,/,hop,/' "$work/bad_contact/timeseries.csv"   # a contact phase that is none of them
+expect_bad_input walk "$work/bad_contact"
 expect_bad_input walk                               # argparse: DIR missing
 
 echo "Viz.Plots: passed"
