@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -65,10 +66,18 @@ TEST(Perturb, SurvivalTableFreeAndZero) {
   std::string line;
   std::getline(csv, line);
   ASSERT_NE(line.find(",push_x,push_y"), std::string::npos);
+  // push_y's field index, by name (columns after it may be added).
+  const auto field = [](const std::string& text, long index) {
+    size_t at = 0;
+    for (long i = 0; i < index; ++i) at = text.find(',', at) + 1;
+    return text.substr(at, text.find(',', at) - at);
+  };
+  const long push_y_index = std::count(line.begin(), line.begin() + line.find(",push_y,") + 1, ',');
+  ASSERT_EQ(field(line, push_y_index), "push_y");
   int pushed_rows = 0;
   while (std::getline(csv, line)) {
     const double t = std::stod(line);
-    const double push_y = std::stod(line.substr(line.rfind(',') + 1));
+    const double push_y = std::stod(field(line, push_y_index));
     if (t >= 4.1 + 1e-9 && t < 4.2 - 1e-9) {
       EXPECT_DOUBLE_EQ(push_y, 20.0) << "t = " << t;
       ++pushed_rows;
