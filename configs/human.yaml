@@ -1,15 +1,15 @@
 # Human gait preset: heel strike to toe-off, near-straight knees, human timing from one speed.
 #
-# NOT YET WALKABLE (issue 11 in progress): the controller's dry run of this plan stops in the first
-# two steps (the stance sole on its toe edge leaves the forward COM motion to angular momentum,
-# which only the free arms can supply), so `armswing walk` refuses it as infeasible (exit 1).
+# NOT YET WALKABLE (issue 11 in progress): the dry run of this plan spikes at heel strikes and the
+# walk falls at the first one (the heel lands late), so `armswing walk` refuses it as infeasible
+# (exit 1). See the README, "Rolling feet and human timing".
 #
 #   gait.speed 1.3 m/s      step length and half period from the human stride time (Grieve 1968,
 #                           scaled to body.height by dynamic similarity): 0.69 m steps every
 #                           0.53 s for a 1.75 m body
 #   double_support_ratio    0.2: double support is 10 % of the stride at each foot transfer
 #   step_width 0.1 m        between the sole centres (people: 0.08-0.12 m)
-#   feet: roll              heel strike 15° toe-up, foot flat, heel rise, toe-off 30° toe-down
+#   feet: roll              heel strike 15° toe-up, foot flat, heel rise, toe-off 50° toe-down
 #   hip_height: legs        the pelvis-height task follows the height the legs reach with the
 #                           knees bent 10° (no commanded crouch); standing at leg_extension 0.99
 #   20 steps; stance-foot vertical moment left free
@@ -24,7 +24,7 @@ gait:
   leg_extension: 0.99
   feet: roll
   heel_strike: 15          # deg
-  toe_off: 30              # deg
+  toe_off: 50              # deg
   hip_height: legs
   knee_flex: 10            # deg
 control:

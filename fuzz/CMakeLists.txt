@@ -18,13 +18,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # config.cpp and config_registry.cpp need only headers of the other rooms (model/human_model.hpp
-# for BodyParams, gait/gait_plan.hpp for GaitParams).
+# for BodyParams, gait/gait_plan.hpp for GaitParams) and gait/speed_relation.cpp (gait.speed).
 set(ARMSWING_SRC "${CMAKE_CURRENT_SOURCE_DIR}/../src")
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                -fno-omit-frame-pointer)
 
 add_executable(config_fuzz config_fuzz.cpp "${ARMSWING_SRC}/experiment/config.cpp"
-                           "${ARMSWING_SRC}/experiment/config_registry.cpp")
+                           "${ARMSWING_SRC}/experiment/config_registry.cpp"
+                           "${ARMSWING_SRC}/gait/speed_relation.cpp")
 target_include_directories(config_fuzz PRIVATE "${ARMSWING_SRC}")
 # human_model.hpp names the data folder in a default argument; the fuzzer never reads it.
 target_compile_definitions(config_fuzz PRIVATE ARMSWING_DATA_DIR="${ARMSWING_SRC}/../data")

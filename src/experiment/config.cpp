@@ -172,7 +172,7 @@ void resolveSpeed(Config& c, Origins& origins) {
   if (g.speed <= 0.0) return;
   const bool length_given = givenExplicitly(origins, "gait.step_length");
   const bool period_given = givenExplicitly(origins, "gait.half_period");
-  const std::string from = "from gait.speed " + formatDouble(g.speed) + " m/s";
+  const std::string from = "gait.speed " + formatDouble(g.speed) + " m/s";
   if (length_given && period_given) {
     const double implied = g.step_length / g.half_period;
     if (std::abs(implied - g.speed) <= 0.005 * g.speed) return;

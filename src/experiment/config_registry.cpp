@@ -116,17 +116,14 @@ Access field() {
 
 }  // namespace
 
-// The registry: every key, grouped by its first component, in output order.
-const std::vector<Key>& registry() {
+namespace {
+
+// The body.* and gait.* keys, in output order.
+std::vector<Key> bodyAndGaitKeys() {
   using model::BodyParams;
   using G = Config::Gait;
-  using Gr = Config::Ground;
-  using S = Config::Sim;
-  using C = Config::Control;
-  using P = Config::Perturb;
-  using A = Config::Arms;
   // clang-format off
-  static const std::vector<Key> keys = {
+  return {
       {"body.height", field<&Config::body, &BodyParams::height_m>(),
        closed(1.0, 2.5), {}, "m", "standing height"},
       {"body.mass", field<&Config::body, &BodyParams::mass_kg>(),
@@ -136,7 +133,7 @@ const std::vector<Key>& registry() {
       {"gait.type", field<&Config::gait, &G::type>(),
        {}, choiceNames(GaitType{}), "", "crouch: pelvis lead 1|0.75 step"},
       {"gait.speed", field<&Config::gait, &G::speed>(),
-       closed(0, 2.0), {}, "m/s", "sets step length, half period (0: off)"},
+       closed(0, 2.0), {}, "m/s", "sets step and period (0: off)"},
       {"gait.steps", field<&Config::gait, &G::steps>(),
        closed(2, 200), {}, "", "swing phases (last closes)"},
       {"gait.step_length", field<&Config::gait, &G::step_length>(),
@@ -158,13 +155,26 @@ const std::vector<Key>& registry() {
       {"gait.feet", field<&Config::gait, &G::feet>(),
        {}, choiceNames(FootKind{}), "", "flat soles | heel-to-toe roll"},
       {"gait.heel_strike", field<&Config::gait, &G::heel_strike_deg>(),
-       closed(0, 40), {}, "deg", "sole toe-up at heel strike (roll)"},
+       closed(0, 40), {}, "deg", "toe-up at heel strike (roll)"},
       {"gait.toe_off", field<&Config::gait, &G::toe_off_deg>(),
-       closed(0, 60), {}, "deg", "sole toe-down at toe-off (roll)"},
+       closed(0, 60), {}, "deg", "toe-down at toe-off (roll)"},
       {"gait.hip_height", field<&Config::gait, &G::hip_height>(),
-       {}, choiceNames(HipHeight{}), "", "hold standing | as the legs reach"},
+       {}, choiceNames(HipHeight{}), "", "hold | as the legs reach"},
       {"gait.knee_flex", field<&Config::gait, &G::knee_flex_deg>(),
-       closed(3, 40), {}, "deg", "knee bend at full reach (legs)"},
+       closed(3, 40), {}, "deg", "knee bend at full reach (legs)"}
+  };
+  // clang-format on
+}
+
+// The ground.*, sim.*, perturb.*, control.* and arms.* keys, in output order.
+std::vector<Key> otherKeys() {
+  using Gr = Config::Ground;
+  using S = Config::Sim;
+  using C = Config::Control;
+  using P = Config::Perturb;
+  using A = Config::Arms;
+  // clang-format off
+  return {
       {"ground.friction", field<&Config::ground, &Gr::friction>(),
        openLow(0, 5), {}, "", "floor Coulomb friction"},
       {"ground.patch_friction", field<&Config::ground, &Gr::patch_friction>(),
@@ -200,9 +210,20 @@ const std::vector<Key>& registry() {
       {"arms.task", field<&Config::arms, &A::task>(),
        {}, choiceNames(ArmTask{}), "", "arm condition of the walk"},
       {"arms.amplitude", field<&Config::arms, &A::amplitude_deg>(),
-       openLow(0, 90), {}, "deg", "anti_normal shoulder swing"},
+       openLow(0, 90), {}, "deg", "anti_normal shoulder swing"}
   };
   // clang-format on
+}
+
+}  // namespace
+
+// The registry: every key, grouped by its first component, in output order.
+const std::vector<Key>& registry() {
+  static const std::vector<Key> keys = [] {
+    std::vector<Key> all = bodyAndGaitKeys();
+    for (Key& k : otherKeys()) all.push_back(std::move(k));
+    return all;
+  }();
   return keys;
 }
 

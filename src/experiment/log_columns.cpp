@@ -78,7 +78,7 @@ const std::array kColumns = {
     LogColumn{"cop_l_y", "m", "left foot's centre of pressure, W y", 5, [](R r) { return r.wrench_meas[0].p_W_cop.y(); }},
     LogColumn{"cop_r_x", "m", "right foot's centre of pressure, W x", 5, [](R r) { return r.wrench_meas[1].p_W_cop.x(); }},
     LogColumn{"cop_r_y", "m", "right foot's centre of pressure, W y", 5, [](R r) { return r.wrench_meas[1].p_W_cop.y(); }},
-    LogColumn{"err_com", "m", "horizontal COM task error |x_d − x|", 6, [](R r) { return taskError(r, kTaskCom); }},
+    LogColumn{"err_com", "m", "horizontal COM task error |x_d − x|", 6, [](R r) { return comTaskError(ctl(r).task_error); }},
     LogColumn{"err_swing_foot", "m", "swing sole position task error (0 in double support)", 6,
               [](R r) { return taskError(r, kTaskSwingPosL) + taskError(r, kTaskSwingPosR); }},
     LogColumn{"err_pelvis_ori", "deg", "pelvis orientation task error", 5,

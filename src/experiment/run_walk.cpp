@@ -72,7 +72,7 @@ struct TickTally {
   void add(const TickRecord& r, RunSummary& s) {
     const wbc::ControlResult& c = *r.control;
     const Eigen::VectorXd& e = c.task_error;
-    com.add(e[kTaskCom]);
+    com.add(comTaskError(e));
     const int stance = r.contacts.stanceFoot();
     if (stance >= 0) {
       swing.add(e[stance == 0 ? kTaskSwingPosR : kTaskSwingPosL]);

@@ -15,6 +15,8 @@ namespace {
 
 // Dry-run passes that refine the planned ZMP.
 constexpr int kZmpCorrectionIterations = 3;
+// Largest correction of the planned ZMP per pass and axis for rolling feet, m.
+constexpr double kMaxRollingCorrection_m = 0.05;
 
 // Swing-leg ZMP gain (s²). The swing leg, accelerating with its sole, shifts the whole-body ZMP
 // by −Σ m_i δz_i ẍ_i/(M g) + L̇_y/(M g). Modelled as a rigid leg pivoting about the hip: its COM
@@ -145,6 +147,10 @@ gait::LegGeometry legGeometry(const mjModel* m, const mjData* d, const Eigen::Ve
   g.shank_m = (p_ankle - p_knee).norm();
   g.hip_half_width_m = std::abs(p_hip.y() - p_pelvis.y());
   g.p_com_to_pelvis = p_pelvis.head<2>() - p_W_com;
+  const int thigh = mj_name2id(m, mjOBJ_BODY, "thigh_l");
+  const Eigen::Vector3d p_leg_com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * thigh);
+  g.leg_com_weight = m->body_subtreemass[thigh] / m->body_subtreemass[0] * (p_leg_com - p_hip).norm() /
+                     (p_ankle - p_hip).norm();
   g.p_sole_to_ankle = p_ankle - Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * sole_site);
   g.z_W_pelvis_stand = p_pelvis.z();
   return g;
@@ -223,7 +229,13 @@ CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* q
     // Nothing to correct by once the dry run stopped or its CoP error is not finite.
     if (iter == kZmpCorrectionIterations || !std::isfinite(check.cop_error_max_m)) break;
     gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
-    for (size_t k = 0; k < error.size(); ++k) gp.zmp_offset[k] -= error[k];
+    for (size_t k = 0; k < error.size(); ++k) {
+      // Rolling feet: a landing's impact spikes the predicted CoP for an instant; it is no error
+      // the plan can correct, so each correction is bounded.
+      const Eigen::Vector2d e = gp.foot_roll ? error[k].cwiseMax(-kMaxRollingCorrection_m).cwiseMin(kMaxRollingCorrection_m)
+                                             : error[k];
+      gp.zmp_offset[k] -= e;
+    }
     out.plan = std::make_unique<gait::GaitPlan>(gp);
   }
   return out;

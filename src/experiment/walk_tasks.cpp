@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "model/human_model.hpp"
@@ -35,7 +36,8 @@ WalkFrames walkFrames(const mjModel* m) {
 std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& f) {
   using wbc::TaskKind;
   std::vector<wbc::TaskSpec> t(kWalkTaskCount);
-  t[kTaskCom] = {"com", TaskKind::Com, -1, -1, -1, {0, 1}, {}, -1};
+  t[kTaskComX] = {"com_x", TaskKind::Com, -1, -1, -1, {0}, {}, -1, wbc::ContactType::None, true};
+  t[kTaskComY] = {"com_y", TaskKind::Com, -1, -1, -1, {1}, {}, -1};
   t[kTaskPelvisZ] = {"pelvis_z", TaskKind::Position, f.pelvis, -1, -1, {2}, {}, -1};
   t[kTaskPelvisOri] = {"pelvis_ori", TaskKind::Orientation, f.pelvis, -1, -1, {0, 1, 2}, {}, -1};
   t[kTaskChestOri] = {"chest_ori", TaskKind::Orientation, f.torso, -1, -1, {0, 1, 2}, {}, -1};
@@ -56,10 +58,12 @@ std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& f) {
 void fillWalkTargets(const gait::GaitSample& s, const PaperHolds& holds, const WalkFrames& frames,
                       wbc::TaskReference& ref) {
   ref.contacts = contactSetOf(s.contacts, frames);
-  wbc::TaskTarget& com = ref.targets[kTaskCom];
-  com.x = s.p_W_com;
-  com.v = s.v_W_com;
-  com.a = s.a_W_com;
+  for (int axis = 0; axis < 2; ++axis) {
+    wbc::TaskTarget& com = ref.targets[axis == 0 ? kTaskComX : kTaskComY];
+    com.x[0] = s.p_W_com[axis];
+    com.v[0] = s.v_W_com[axis];
+    com.a[0] = s.a_W_com[axis];
+  }
   // The pelvis height: held at standing, or as the legs reach (a plan with hip_from_legs).
   wbc::TaskTarget& hip = ref.targets[kTaskPelvisZ];
   hip.x[0] = holds.z_W_pelvis;
@@ -94,6 +98,10 @@ void fillWalkTargets(const gait::GaitSample& s, const PaperHolds& holds, const W
   const Eigen::Vector2d pL = s.p_W_load[0], pR = s.p_W_load[1];
   const Eigen::Vector2d LR = pL - pR;
   ref.load_share_left = std::clamp((s.p_W_zmp - pR).dot(LR) / LR.squaredNorm(), 0.0, 1.0);
+}
+
+double comTaskError(const Eigen::VectorXd& e) {
+  return std::sqrt(e[kTaskComX] * e[kTaskComX] + e[kTaskComY] * e[kTaskComY]);
 }
 
 wbc::Contact contactOf(gait::FootPhase phase, const WalkFrames& f, int foot) {

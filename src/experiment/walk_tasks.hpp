@@ -32,7 +32,8 @@ WalkFrames walkFrames(const mjModel* m);
 // Indices of the walk's tasks in the stack, in row order (tasks added after them follow): the
 // paper's, then the rolling soles' pitch (active only while that foot is on a heel or toe edge).
 enum WalkTask : int {
-  kTaskCom = 0,
+  kTaskComX = 0,
+  kTaskComY,
   kTaskPelvisZ,
   kTaskPelvisOri,
   kTaskChestOri,
@@ -46,7 +47,11 @@ enum WalkTask : int {
   kWalkTaskCount
 };
 
-// The walk's tasks, indexed by WalkTask.
+// The horizontal COM task error |x_d − x| (m) from the stack's errors (its x and y rows).
+double comTaskError(const Eigen::VectorXd& task_error);
+
+// The walk's tasks, indexed by WalkTask. The COM's forward row (com_x) is off in single support on
+// a heel or toe edge; its lateral row (com_y) is always on.
 std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& frames);
 
 // What the paper's tasks hold still: the upright orientations and the hip height.

@@ -37,14 +37,17 @@ struct LegGeometry {
   double thigh_m = 0.42, shank_m = 0.43;
   // Lateral distance of each hip joint centre from the pelvis origin, m.
   double hip_half_width_m = 0.09;
-  // Pelvis origin (the hip joints' height) minus the whole-body COM, horizontal, W, m.
+  // Pelvis origin (the hip joints' height) minus the whole-body COM when standing, horizontal, W, m.
   Eigen::Vector2d p_com_to_pelvis = Eigen::Vector2d::Zero();
+  // One leg's mass over the body's, times how far along hip → ankle its COM lies (0..1): how much
+  // a foot moved ahead moves the whole-body COM ahead of the pelvis, per metre.
+  double leg_com_weight = 0.0;
   // Ankle joint centre from the sole centre, in the foot frame (x toe-ward, z up), m.
   Eigen::Vector3d p_sole_to_ankle{-0.07, 0.0, 0.08};
   // Knee flexion the legs keep where they reach furthest, rad.
   double knee_flex_rad = 0.17;
   // Knee flexion of a leg on its toe at toe-off, rad (it bends as the heel rises, as people's do).
-  double knee_flex_toe_off_rad = 0.7;
+  double knee_flex_toe_off_rad = 0.52;
   // Standing pelvis-origin height, W z, m: the hip-height plan never rises above it.
   double z_W_pelvis_stand = 0.9;
 };

@@ -3,6 +3,7 @@
 // below so the plan never asks a leg for more than that reach.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <cstdio>
@@ -14,12 +15,17 @@ namespace armswing::gait {
 
 namespace {
 
-// Fraction of the swing after which the swing leg, coming down to land, limits the hip height.
+// Fraction of the swing after which the swing leg, coming down to land, limits the hip height, and
+// its knee flexion then, rad (more than a person's 5°: the pelvis trails the planned COM by a few
+// centimetres as the swing leg reaches forward).
 constexpr double kLandingReach = 0.7;
+constexpr double kLandingKneeFlex_rad = 0.44;
 // Fraction of the swing before which the swing leg, leaving its toe-off pose behind the body, limits
-// the hip height, with its knee bent by kSwingKneeFlex_rad (people's swing knee reaches 60°).
+// the hip height, with its knee bent as at toe-off.
 constexpr double kLiftoffReach = 0.3;
-constexpr double kSwingKneeFlex_rad = 1.05;
+// Fastest rise or fall of the hip height, m/s (a person's COM moves up and down by about ±2 cm
+// twice a stride: about 0.25 m/s at its fastest).
+constexpr double kMaxHipSpeed_mps = 0.25;
 // Half-width of each of the three moving averages that smooth the hip height, s.
 constexpr double kSmoothingHalfWidth_s = 0.04;
 
@@ -69,31 +75,47 @@ void GaitPlan::planHipHeight() {
     return g.thigh_m * g.thigh_m + g.shank_m * g.shank_m + 2.0 * g.thigh_m * g.shank_m * std::cos(kappa_rad);
   };
   std::vector<double> z(com_p_.size());
+  const Eigen::Vector2d standing_ankles = (p.p_W_soleL0 + p.p_W_soleR0 + 2.0 * g.p_sole_to_ankle).head<2>();
   GaitSample s;
   for (std::size_t k = 0; k < z.size(); ++k) {
     const Phase phase = phaseAt(std::min(static_cast<double>(k) * p.plan_dt, duration_));
     feetAt(phase, s);
-    const Eigen::Vector2d p_W_pelvis = com_p_[k] + g.p_com_to_pelvis;
+    std::array<Eigen::Vector3d, 2> p_W_ankle;
+    for (int foot = 0; foot < 2; ++foot) {
+      const Eigen::Vector3d& p_W_sole = foot == 0 ? s.p_W_soleL : s.p_W_soleR;
+      p_W_ankle[foot] = p_W_sole + Eigen::AngleAxisd(-s.pitch[foot], Eigen::Vector3d::UnitY()) * g.p_sole_to_ankle;
+    }
+    // The pelvis where the COM plan puts it. With the rest of the body moving with the pelvis and
+    // each leg's COM a fixed fraction of the way from hip to ankle, COM = (1 − 2w) pelvis +
+    // w Σ ankles + const (w = leg_com_weight, horizontally), so from standing:
+    // pelvis = pelvis₀ + (ΔCOM − w ΔΣ ankles)/(1 − 2w). A leg reaching ahead pulls the COM ahead.
+    const Eigen::Vector2d ankles = p_W_ankle[0].head<2>() + p_W_ankle[1].head<2>();
+    const double w = g.leg_com_weight;
+    const Eigen::Vector2d p_W_pelvis = com_p_.front() + g.p_com_to_pelvis +
+                                       (com_p_[k] - com_p_.front() - w * (ankles - standing_ankles)) / (1.0 - 2.0 * w);
     double z_max = g.z_W_pelvis_stand;
     for (int foot = 0; foot < 2; ++foot) {
       const bool swinging = s.contacts.foot[foot] == FootPhase::None;
       const bool landing = phase.single && phase.tau >= kLandingReach;
       const bool leaving = phase.single && phase.tau < kLiftoffReach;
       if (swinging && !landing && !leaving) continue;
-      const Eigen::Vector3d& p_W_sole = foot == 0 ? s.p_W_soleL : s.p_W_soleR;
-      const Eigen::Vector3d p_W_ankle =
-          p_W_sole + Eigen::AngleAxisd(-s.pitch[foot], Eigen::Vector3d::UnitY()) * g.p_sole_to_ankle;
       const Eigen::Vector2d p_W_hip = p_W_pelvis + Eigen::Vector2d(0.0, (foot == 0 ? 1.0 : -1.0) * g.hip_half_width_m);
-      const double d2 = (p_W_hip - p_W_ankle.head<2>()).squaredNorm();
+      const double d2 = (p_W_hip - p_W_ankle[foot].head<2>()).squaredNorm();
       // A leg on its toe bends its knee as the heel rises, to knee_flex_toe_off_rad at toe-off.
-      double kappa = swinging && leaving ? kSwingKneeFlex_rad : g.knee_flex_rad;
+      // A landing leg, in the air or on its heel, keeps its knee bent as a person's loading response.
+      double kappa = swinging ? (leaving ? g.knee_flex_toe_off_rad : kLandingKneeFlex_rad) : g.knee_flex_rad;
+      if (s.contacts.foot[foot] == FootPhase::Heel) kappa = kLandingKneeFlex_rad;
       if (s.contacts.foot[foot] == FootPhase::Toe && p.toe_off_pitch > 0.0)
         kappa += (g.knee_flex_toe_off_rad - g.knee_flex_rad) * std::clamp(-s.pitch[foot] / p.toe_off_pitch, 0.0, 1.0);
-      z_max = std::min(z_max, p_W_ankle.z() + std::sqrt(std::max(reach2(kappa) - d2, 0.0)));
+      z_max = std::min(z_max, p_W_ankle[foot].z() + std::sqrt(std::max(reach2(kappa) - d2, 0.0)));
     }
     z[k] = z_max;
   }
-  // Erode over the three averages' combined reach, so the smoothed height stays below z.
+  // The lower envelope of slope ±kMaxHipSpeed_mps (below z everywhere), then an erosion over the
+  // three averages' combined reach, so the smoothed height stays below z.
+  const double dz = kMaxHipSpeed_mps * p.plan_dt;
+  for (std::size_t k = 1; k < z.size(); ++k) z[k] = std::min(z[k], z[k - 1] + dz);
+  for (std::size_t k = z.size() - 1; k-- > 0;) z[k] = std::min(z[k], z[k + 1] + dz);
   const int h = std::max(1, static_cast<int>(std::lround(kSmoothingHalfWidth_s / p.plan_dt)));
   hip_z_ = movingAverage(movingAverage(movingAverage(movingMin(z, 3 * h), h), h), h);
   hip_v_ = derivative(hip_z_, p.plan_dt);

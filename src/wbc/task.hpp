@@ -39,6 +39,9 @@ struct TaskSpec {
   int foot = -1;
   // The contact type of `foot` in which the task is active.
   ContactType foot_contact = ContactType::None;
+  // True: inactive in single support on a heel or toe edge, where the CoP is pinned to the edge and
+  // motion along the foot cannot be steered (the body falls over the edge as a pendulum).
+  bool off_on_single_edge = false;
 };
 
 // Rows of a task: axes (Com, Position, Orientation; 3 for a relative Position) or joints (Joint).

@@ -1,6 +1,7 @@
 // Tests of the run configuration loader: defaults, presets, overrides, every error class,
 // YAML round trip and the --help table.
 #include "experiment/config.hpp"
+#include "gait/speed_relation.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -453,7 +454,7 @@ TEST(Config, EqualityComparesEveryKey) {
 TEST(Config, HelpListsEveryKey) {
   const std::string help = configKeysHelp();
   const std::vector<std::string> names = configKeyNames();
-  EXPECT_EQ(names.size(), 31u);
+  EXPECT_EQ(names.size(), 37u);
   EXPECT_EQ(names.front(), "body.height");
   for (const std::string& name : names)
     EXPECT_NE(help.find("  " + name + " "), std::string::npos) << name;
@@ -495,6 +496,43 @@ TEST(Config, ClosestMatchIsTheDidYouMean) {
   EXPECT_EQ(closestMatch("--zzzzzz", options), std::nullopt);
   EXPECT_EQ(closestMatch("x", {}), std::nullopt);
   EXPECT_EQ(closestMatch("ab", {"ax", "xb"}), 0u);  // the first wins a tie
+}
+
+}  // namespace
+}  // namespace armswing::experiment
+
+namespace armswing::experiment {
+namespace {
+
+// gait.speed sets step length and half period from the human stride time; a given one wins and
+// the other follows; both given must agree with it.
+TEST(Config, GaitSpeedSetsStepLengthAndHalfPeriod) {
+  const Config c = parseConfig("gait:\n  speed: 1.3\n  feet: roll\n", "inline.yaml", {});
+  EXPECT_NEAR(c.gait.step_length / c.gait.half_period, 1.3, 1e-12);
+  EXPECT_NEAR(2 * c.gait.half_period, gait::strideTimeForSpeed(1.3, c.body.height_m), 1e-12);
+  const Config given_length = parseConfig("gait:\n  speed: 1.2\n  feet: roll\n", "inline.yaml", {"gait.step_length=0.6"});
+  EXPECT_DOUBLE_EQ(given_length.gait.step_length, 0.6);
+  EXPECT_DOUBLE_EQ(given_length.gait.half_period, 0.5);
+  const Config given_period = parseConfig("gait:\n  speed: 1.2\n", "inline.yaml", {"gait.half_period=0.4"});
+  EXPECT_DOUBLE_EQ(given_period.gait.half_period, 0.4);
+  EXPECT_NEAR(given_period.gait.step_length, 0.48, 1e-12);
+  // Both given and consistent: accepted (a written config.yaml reads back the same).
+  EXPECT_TRUE(parseConfig(toYaml(c), "config.yaml", {}) == c);
+  // Both given and contradicting: an error naming both keys.
+  const std::string message = errorOf([] {
+    parseConfig("gait:\n  speed: 1.2\n  step_length: 0.5\n  half_period: 0.5\n", "inline.yaml", {});
+  });
+  expectContains(message, {"gait.speed", "gait.step_length", "gait.half_period"});
+  // Off (0): the paper presets' keys as given.
+  const Config off = parseConfig("gait:\n  step_length: 0.3\n  half_period: 0.5\n", "inline.yaml", {});
+  EXPECT_DOUBLE_EQ(off.gait.step_length, 0.3);
+  EXPECT_DOUBLE_EQ(off.gait.half_period, 0.5);
+}
+
+// A derived half period outside its range is an error too, named by where it came from.
+TEST(Config, GaitSpeedDerivedValuesAreRangeChecked) {
+  const std::string message = errorOf([] { parseConfig("gait:\n  speed: 0.05\n", "inline.yaml", {"gait.step_length=0.6"}); });
+  expectContains(message, {"gait.half_period", "gait.speed"});
 }
 
 }  // namespace

@@ -70,7 +70,8 @@ inline wbc::TaskReference holdReference(const wbc::WholeBodyController& ctrl, co
   using namespace experiment;
   wbc::TaskReference ref = ctrl.makeReference();
   ref.contacts = set;
-  ref.targets[kTaskCom].x = view.p_W_com().head<2>();
+  ref.targets[kTaskComX].x[0] = view.p_W_com().x();
+  ref.targets[kTaskComY].x[0] = view.p_W_com().y();
   ref.targets[kTaskPelvisZ].x[0] = view.p_W_body(f.pelvis).z();
   ref.targets[kTaskPelvisOri].R = view.R_W_body(f.pelvis);
   ref.targets[kTaskChestOri].R = view.R_W_body(f.torso);

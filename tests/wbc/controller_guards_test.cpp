@@ -114,7 +114,7 @@ TEST(ControllerGuards, NonFiniteReferenceGivesNonFinite) {
   GuardRig rig;
   for (const char* s : {"Double", "Left", "HeelFlat", "ToeRight"}) {
     wbc::TaskReference ref = rig.holdReference(s);
-    ref.targets[experiment::kTaskCom].a.x() = std::numeric_limits<double>::infinity();
+    ref.targets[experiment::kTaskComY].a[0] = std::numeric_limits<double>::infinity();
     EXPECT_EQ(rig.ctrl->compute(ref).status, ControlStatus::NonFinite) << s;
   }
   // The double-support load share feeds the internal-force solve.
@@ -159,6 +159,8 @@ TEST(ControllerGuards, MomentLevelDroppedWhenNoTorqueOutsideTheTasksCanTurnTheFo
     std::copy(qpos.begin(), qpos.end(), d->qpos);
     std::copy(qvel.begin(), qvel.end(), d->qvel);
   });
+  // A sole on its heel edge alone also carries its pitch task (roll_l) and drops the COM's forward
+  // row (com_x): the sagittal tasks stay as many as the stance leg, lumbar and neck can drive.
   for (const char* s : {"Left", "Right", "HeelLeft"}) {
     rig.ctrl->setFootMomentPolicy({true, 0.0});
     const wbc::ControlResult& r = rig.ctrl->compute(rig.holdReference(s));

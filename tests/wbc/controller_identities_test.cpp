@@ -40,9 +40,12 @@ struct ControllerRig {
     // References a little away from the current state, with feed-forward terms.
     using namespace experiment;
     ref = test::holdReference(*ctrl, view, frames, test::contactSetNamed(frames, set_name), 0.03);
-    ref.targets[kTaskCom].x += Eigen::Vector2d(0.01, -0.02);
-    ref.targets[kTaskCom].v = Eigen::Vector2d(0.1, 0.05);
-    ref.targets[kTaskCom].a = Eigen::Vector2d(0.3, -0.2);
+    ref.targets[kTaskComX].x[0] += 0.01;
+    ref.targets[kTaskComY].x[0] -= 0.02;
+    ref.targets[kTaskComX].v[0] = 0.1;
+    ref.targets[kTaskComY].v[0] = 0.05;
+    ref.targets[kTaskComX].a[0] = 0.3;
+    ref.targets[kTaskComY].a[0] = -0.2;
     ref.targets[kTaskPelvisZ].x[0] -= 0.01;
     ref.targets[kTaskPelvisOri].R = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     ref.targets[kTaskChestOri].R = Eigen::AngleAxisd(-0.05, Eigen::Vector3d::UnitY()).toRotationMatrix();

@@ -55,7 +55,7 @@ Tick tickWithKnees(double knee_rad, const std::string& s) {
   ctrl->setFootMomentPolicy({true, 0.0});
   wbc::TaskReference ref = test::holdReference(*ctrl, view, frames, test::contactSetNamed(frames, s), 0.02);
   using namespace experiment;
-  ref.targets[kTaskCom].x += Eigen::Vector2d(0.01, 0.0);
+  ref.targets[kTaskComX].x[0] += 0.01;
   ref.targets[kTaskPelvisZ].x[0] += 0.02;  // asks for more height than the legs have
   for (int task : {kTaskPelvisOri, kTaskChestOri, kTaskHeadOri, kTaskSwingOriL, kTaskSwingOriR}) {
     ref.targets[task].R.setIdentity();

@@ -55,6 +55,8 @@ std::vector<KindCase> kindCases(const mjModel* m, const experiment::WalkFrames& 
                    }});
   cases.push_back({"torso_ori", {"chest", wbc::TaskKind::Orientation, f.torso, -1, -1, {0, 1, 2}, {}, -1}, {}, {}});
   cases.push_back({"sole_ori", {"sole_ori", wbc::TaskKind::Orientation, -1, f.sole_site[1], -1, {0, 1, 2}, {}, -1}, {}, {}});
+  cases.push_back({"sole_pitch", {"roll", wbc::TaskKind::Orientation, -1, f.sole_site[0], -1, {1}, {}, 0,
+                                  wbc::ContactType::Line5}, {}, {}});
   for (KindCase& c : cases) {
     c.target = wbc::makeTarget(c.task);
     if (c.task.relative_body >= 0) c.target.x = r_d;
@@ -93,7 +95,9 @@ TEST(Tasks, RowsMatchFiniteDifferences) {
     } else {
       const Eigen::Matrix3d R_minus = c.task.site >= 0 ? view.R_W_site(c.task.site) : view.R_W_body(c.task.body);
       const Eigen::AngleAxisd aa(Eigen::Matrix3d(R_plus * R_minus.transpose()));
-      rate = aa.angle() * aa.axis() / (2 * h);
+      const Eigen::Vector3d omega = aa.angle() * aa.axis() / (2 * h);
+      // On the task's W axes only.
+      for (int i = 0; i < rows; ++i) rate[i] = omega[c.task.axes[static_cast<size_t>(i)]];
     }
     EXPECT_LT((J * v - rate).norm(), 1e-6 * (1 + rate.norm())) << (J * v).transpose() << " vs " << rate.transpose();
     const Eigen::VectorXd Jdot_v = (Jp * v - Jm * v) / (2 * h);
@@ -123,6 +127,59 @@ TEST(Tasks, ReferenceAccelerationIsThePdLaw) {
     EXPECT_NEAR(err, e.norm(), 1e-12);
     EXPECT_LT((xdd - (c.target.a + kd * (c.target.v - xd) + kp * e)).norm(), 1e-9);
   }
+}
+
+// An orientation task on one W axis (a rolling sole's pitch): its row is that axis's row of the
+// full task, and ẍ_ref = ω̇_d + kd (ω_d − ω) + kp e on it, with the desired rates fed forward.
+TEST(Tasks, OrientationOnOneAxisIsThatRowOfTheFullTask) {
+  test::HumanFixture fx(5, 0.05, 0.5);
+  const mjModel* m = fx.model.get();
+  robot::RobotView view(m);
+  view.update(fx.data->qpos, fx.data->qvel);
+  const experiment::WalkFrames f = experiment::walkFrames(m);
+  const wbc::TaskSpec full{"ori", wbc::TaskKind::Orientation, -1, f.sole_site[0], -1, {0, 1, 2}, {}, -1};
+  const wbc::TaskSpec pitch{"roll", wbc::TaskKind::Orientation, -1, f.sole_site[0], -1, {1}, {}, 0,
+                            wbc::ContactType::Line5};
+  EXPECT_EQ(wbc::taskRows(pitch), 1);
+  wbc::TaskTarget t_full = wbc::makeTarget(full), t_pitch = wbc::makeTarget(pitch);
+  ASSERT_EQ(t_full.v.size(), 3);
+  ASSERT_EQ(t_pitch.v.size(), 1);
+  const Eigen::Matrix3d R_d = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) * view.R_W_site(f.sole_site[0]);
+  t_full.R = t_pitch.R = R_d;
+  t_pitch.v[0] = 0.7;
+  t_pitch.a[0] = -2.0;
+  const double kp = 400, kd = 40;
+  Eigen::MatrixXd J6(6, m->nv), J3(3, m->nv), J1(1, m->nv);
+  Eigen::VectorXd b3(3), x3(3), b1(1), x1(1);
+  wbc::fillTask(view, full, t_full, kp, kd, J6, J3, b3, x3);
+  wbc::fillTask(view, pitch, t_pitch, kp, kd, J6, J1, b1, x1);
+  EXPECT_LT((J1.row(0) - J3.row(1)).norm(), 1e-12);
+  EXPECT_NEAR(b1[0], b3[1], 1e-12);
+  const double omega_y = J3.row(1).dot(view.qvel());
+  // The full task's row is kp e_y − kd ω_y (zero desired rates); the pitch task adds the feedforward.
+  EXPECT_NEAR(x1[0], x3[1] + t_pitch.a[0] + kd * t_pitch.v[0], 1e-9);
+  EXPECT_NEAR(x3[1] + kd * omega_y, kp * 0.1, 1e-9);
+}
+
+// A task with a foot is active only while that foot's contact is of its type.
+TEST(Tasks, ActiveOnlyWhileItsFootHasItsContactType) {
+  wbc::TaskSpec roll{"roll", wbc::TaskKind::Orientation, -1, 0, -1, {1}, {}, 1, wbc::ContactType::Line5};
+  wbc::TaskSpec swing{"swing", wbc::TaskKind::Position, -1, 0, -1, {0, 1, 2}, {}, 1};
+  wbc::TaskSpec always{"com", wbc::TaskKind::Com, -1, -1, -1, {0, 1}, {}, -1};
+  const wbc::Contact sole{wbc::ContactType::Sole6, 0}, edge{wbc::ContactType::Line5, 1}, none{};
+  EXPECT_TRUE(wbc::taskActive(roll, {sole, edge}));
+  EXPECT_FALSE(wbc::taskActive(roll, {sole, sole}));
+  EXPECT_FALSE(wbc::taskActive(roll, {sole, none}));
+  EXPECT_TRUE(wbc::taskActive(swing, {sole, none}));
+  EXPECT_FALSE(wbc::taskActive(swing, {sole, edge}));
+  EXPECT_TRUE(wbc::taskActive(always, {none, edge}));
+  // The COM's forward row: off only in single support on an edge.
+  wbc::TaskSpec com_x{"com_x", wbc::TaskKind::Com, -1, -1, -1, {0}, {}, -1, wbc::ContactType::None, true};
+  EXPECT_FALSE(wbc::taskActive(com_x, {none, edge}));
+  EXPECT_FALSE(wbc::taskActive(com_x, {edge, none}));
+  EXPECT_TRUE(wbc::taskActive(com_x, {sole, edge}));
+  EXPECT_TRUE(wbc::taskActive(com_x, {edge, edge}));
+  EXPECT_TRUE(wbc::taskActive(com_x, {sole, none}));
 }
 
 }  // namespace

@@ -1,0 +1,141 @@
+// Rolling feet (GaitParams::foot_roll): each stance goes heel → flat → toe, the sole is toe-up at
+// heel strike and toe-down at toe-off, its pitch and the swing sole are smooth, the reference ZMP
+// stays on the feet that are down, and the hip-height plan never asks a leg for more reach.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
+
+#include "gait/gait_plan.hpp"
+#include "gait/support_polygon.hpp"
+
+namespace armswing::gait {
+namespace {
+
+// A human-like rolling walk: 0.65 m steps every 0.5 s, 20 % double support.
+GaitParams rollingWalk() {
+  GaitParams p;
+  p.steps = 8;
+  p.step_length = 0.65;
+  p.step_width = 0.1;
+  p.half_period = 0.5;
+  p.double_support_ratio = 0.2;
+  p.p_W_soleL0 = {0.0, 0.05, 0.0};
+  p.p_W_soleR0 = {0.0, -0.05, 0.0};
+  p.com_height = 0.9;
+  p.foot_roll = true;
+  p.foot_length = 0.26;
+  p.heel_strike_pitch = 15.0 * M_PI / 180.0;
+  p.toe_off_pitch = 30.0 * M_PI / 180.0;
+  return p;
+}
+
+// Plan evaluated at t.
+GaitSample at(const GaitPlan& plan, double t) {
+  GaitSample s;
+  plan.sample(t, s);
+  return s;
+}
+
+TEST(FootRoll, EveryStanceGoesHeelFlatToeWithTheSolePitchedAtContactAndToeOff) {
+  const GaitParams p = rollingWalk();
+  const GaitPlan plan(p);
+  const std::vector<Footstep>& steps = plan.footsteps();
+  // Stances that start with a heel strike and end with a toe-off: landed by steps 1 … steps−2.
+  for (int k = 1; k + 2 <= p.steps; ++k) {
+    const Footstep& land = steps[static_cast<std::size_t>(k - 1)];
+    const Footstep& lift = steps[static_cast<std::size_t>(k + 1)];
+    ASSERT_EQ(land.left, lift.left);
+    const int foot = land.left ? 0 : 1;
+    std::vector<FootPhase> sequence;
+    for (double t = land.t_touchdown + 1e-4; t < lift.t_liftoff; t += 1e-3) {
+      const FootPhase ph = at(plan, t).contacts.foot[foot];
+      if (sequence.empty() || sequence.back() != ph) sequence.push_back(ph);
+    }
+    EXPECT_EQ(sequence, (std::vector<FootPhase>{FootPhase::Heel, FootPhase::Flat, FootPhase::Toe})) << "step " << k;
+    EXPECT_NEAR(at(plan, land.t_touchdown + 1e-6).pitch[foot], p.heel_strike_pitch, 1e-6);
+    EXPECT_NEAR(at(plan, lift.t_liftoff - 1e-6).pitch[foot], -p.toe_off_pitch, 1e-6);
+    EXPECT_EQ(at(plan, lift.t_liftoff + 1e-3).contacts.foot[foot], FootPhase::None);
+  }
+}
+
+TEST(FootRoll, PitchAndSwingSoleAreSmoothAndTheirRatesConsistent) {
+  const GaitPlan plan(rollingWalk());
+  const double dt = 1e-5;
+  for (double t = 1.9; t < plan.duration() - 1.0; t += 0.0137) {
+    const GaitSample a = at(plan, t - dt), b = at(plan, t + dt), s = at(plan, t);
+    for (int foot = 0; foot < 2; ++foot) {
+      EXPECT_NEAR((b.pitch[foot] - a.pitch[foot]) / (2 * dt), s.pitch_rate[foot], 1e-3) << "t " << t;
+      EXPECT_NEAR((b.pitch_rate[foot] - a.pitch_rate[foot]) / (2 * dt), s.pitch_acc[foot], 0.2) << "t " << t;
+    }
+    // Each sole's centre moves continuously (no jump where a phase changes).
+    EXPECT_LT((b.p_W_soleL - a.p_W_soleL).norm(), 1e-3) << "t " << t;
+    EXPECT_LT((b.p_W_soleR - a.p_W_soleR).norm(), 1e-3) << "t " << t;
+  }
+}
+
+TEST(FootRoll, ReferenceZmpStaysOnTheFeetThatAreDown) {
+  const GaitParams p = rollingWalk();
+  const GaitPlan plan(p);
+  for (double t = 0.0; t <= plan.duration(); t += 0.002) {
+    const GaitSample s = at(plan, t);
+    std::vector<Eigen::Vector2d> corners;
+    for (int foot = 0; foot < 2; ++foot) {
+      const FootPhase ph = s.contacts.foot[foot];
+      if (ph == FootPhase::None) continue;
+      // The sole's footprint as if flat at its placement: front two corners first.
+      const double half = 0.5 * p.foot_length;
+      const Eigen::Vector2d centre =
+          ph == FootPhase::Flat ? Eigen::Vector2d((foot == 0 ? s.p_W_soleL : s.p_W_soleR).head<2>())
+                                : Eigen::Vector2d(s.p_W_load[foot] + Eigen::Vector2d(ph == FootPhase::Heel ? half : -half, 0));
+      const std::vector<Eigen::Vector2d> c = soleCorners(centre, Eigen::Vector2d::UnitX(), p.foot_length, 0.09);
+      const auto first = c.begin() + (ph == FootPhase::Heel ? 2 : 0);
+      corners.insert(corners.end(), first, first + (ph == FootPhase::Flat ? 4 : 2));
+    }
+    EXPECT_LT(distanceOutsideHull(s.p_W_zmp, corners), 1e-9) << "t " << t;
+  }
+}
+
+TEST(FootRoll, HipHeightNeverAsksAGroundedLegForMoreThanItsReach) {
+  GaitParams p = rollingWalk();
+  p.hip_from_legs = true;
+  p.legs.z_W_pelvis_stand = 0.93;
+  const GaitPlan plan(p);
+  const LegGeometry& g = p.legs;
+  const double straight = g.thigh_m + g.shank_m;
+  const double dt = 1e-4;
+  for (double t = 0.0; t < plan.duration(); t += 0.01) {
+    const GaitSample s = at(plan, t);
+    EXPECT_LE(s.z_W_hip, g.z_W_pelvis_stand + 1e-12);
+    EXPECT_NEAR((at(plan, t + dt).z_W_hip - at(plan, t - dt).z_W_hip) / (2 * dt), s.vz_W_hip, 0.03) << "t " << t;
+    for (int foot = 0; foot < 2; ++foot) {
+      if (s.contacts.foot[foot] == FootPhase::None) continue;
+      const Eigen::Vector3d& sole = foot == 0 ? s.p_W_soleL : s.p_W_soleR;
+      const Eigen::Vector3d ankle = sole + Eigen::AngleAxisd(-s.pitch[foot], Eigen::Vector3d::UnitY()) * g.p_sole_to_ankle;
+      const Eigen::Vector3d hip(s.p_W_com.x() + g.p_com_to_pelvis.x(),
+                                s.p_W_com.y() + g.p_com_to_pelvis.y() + (foot == 0 ? 1 : -1) * g.hip_half_width_m,
+                                s.z_W_hip);
+      EXPECT_LT((hip - ankle).norm(), straight) << "t " << t << " foot " << foot;
+    }
+  }
+}
+
+TEST(FootRoll, FlatFeetHaveNoPitchAndLoadAtTheSoleCentres) {
+  GaitParams p = rollingWalk();
+  p.foot_roll = false;
+  const GaitPlan plan(p);
+  for (double t = 0.0; t < plan.duration(); t += 0.05) {
+    const GaitSample s = at(plan, t);
+    for (int foot = 0; foot < 2; ++foot) {
+      EXPECT_EQ(s.pitch[foot], 0.0);
+      EXPECT_NE(s.contacts.foot[foot], FootPhase::Heel);
+      EXPECT_NE(s.contacts.foot[foot], FootPhase::Toe);
+    }
+    EXPECT_EQ(s.p_W_load[0], s.p_W_soleL.head<2>());
+    EXPECT_EQ(s.p_W_load[1], s.p_W_soleR.head<2>());
+  }
+}
+
+}  // namespace
+}  // namespace armswing::gait
