@@ -103,6 +103,7 @@ void WalkSession::buildController(const mjModel* m, const mjData* d) {
                                                            frames_.sole_site, q_nominal, torque_limit, range_margin,
                                                            gains);
   ref_ = controller_->makeReference();
+  com_reentry_ = std::make_unique<ComReentry>(m->nv);
   // Orientation targets: the upright starting orientation.
   holds_.R_W_pelvis = robot_->R_W_body(frames_.pelvis);
   holds_.R_W_torso = robot_->R_W_body(frames_.torso);
@@ -116,6 +117,7 @@ WalkSession::~WalkSession() = default;
 void WalkSession::fillReference(double t) {
   plan_->sample(t, sample_);
   fillWalkTargets(sample_, holds_, frames_, ref_);
+  com_reentry_->apply(t, *robot_, controller_->tasks()[kTaskComX], kTaskComX, ref_);
   arms_->fillTargets(t, *plan_, ref_);
 }
 

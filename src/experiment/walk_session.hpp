@@ -11,6 +11,7 @@
 #include "experiment/arm_condition.hpp"
 #include "experiment/body_angles.hpp"
 #include "experiment/config.hpp"
+#include "experiment/com_reentry.hpp"
 #include "experiment/walk_plan.hpp"
 #include "experiment/walk_tasks.hpp"
 #include "gait/gait_plan.hpp"
@@ -125,6 +126,8 @@ class WalkSession {
   // The plan fillReference samples: walk_plan_, or a candidate while planning dry-runs it.
   const gait::GaitPlan* plan_ = nullptr;
   std::unique_ptr<wbc::WholeBodyController> controller_;
+  // The forward COM target's return to its plan after single support on an edge.
+  std::unique_ptr<ComReentry> com_reentry_;
   wbc::TaskReference ref_;
   gait::GaitSample sample_;
   TickRecord record_;
