@@ -16,6 +16,10 @@ namespace armswing::gait {
 
 namespace {
 
+// Fraction of the way from the rear toe to the front sole the reference ZMP jumps at heel strike,
+// so the landing heel is loaded from its first tick (a ZMP still at the rear toe asked it to pull).
+constexpr double kHeelStrikeLoad = 0.3;
+
 // Fraction of the swing by which the swing sole has reached its heel-strike pitch.
 constexpr double kSwingPitchDone = 0.85;
 
@@ -129,7 +133,8 @@ Eigen::Vector2d GaitPlan::rollingZmpReference(const Phase& phase) const noexcept
   }
   if (phase.blending) {
     if (k == 1) return lerp(support(0), heelIn(1), phase.tau);
-    if (k <= p.steps) return lerp(toe(k - 1), heelIn(k), phase.tau);
+    // At heel strike the landing heel takes load at once: the ZMP jumps kHeelStrikeLoad of the way.
+    if (k <= p.steps) return lerp(toe(k - 1), heelIn(k), kHeelStrikeLoad + (1.0 - kHeelStrikeLoad) * phase.tau);
     return lerp(support(p.steps), support(p.steps + 1), phase.tau);
   }
   return support(k);
