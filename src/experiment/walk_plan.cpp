@@ -107,11 +107,18 @@ std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qp
         mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
         const gait::FootPhase phase = sample.contacts.foot[foot];
         if (phase == gait::FootPhase::None) continue;
-        // The sole's corners, front two first; on a heel or toe edge only that edge's two.
-        const std::vector<Eigen::Vector2d> c = gait::soleCorners(
-            p.head<2>(), rig.robot.R_W_site(site).col(0).head<2>(), rig.foot_length_m, rig.foot_width_m);
-        const auto first = c.begin() + (phase == gait::FootPhase::Heel ? 2 : 0);
-        corners.insert(corners.end(), first, first + (phase == gait::FootPhase::Flat ? 4 : 2));
+        // The flat sole's corners; on a heel or toe edge that edge's two ends, where the pitched
+        // sole touches the floor.
+        const Eigen::Matrix3d R = rig.robot.R_W_site(site);
+        if (phase == gait::FootPhase::Flat) {
+          const std::vector<Eigen::Vector2d> c =
+              gait::soleCorners(p.head<2>(), R.col(0).head<2>(), rig.foot_length_m, rig.foot_width_m);
+          corners.insert(corners.end(), c.begin(), c.end());
+        } else {
+          const double toward = phase == gait::FootPhase::Toe ? 0.5 : -0.5;
+          const Eigen::Vector3d edge = p + toward * rig.foot_length_m * R.col(0);
+          for (double side : {0.5, -0.5}) corners.push_back((edge + side * rig.foot_width_m * R.col(1)).head<2>());
+        }
       }
       const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
       error.push_back(cop - sample.p_W_zmp);

@@ -107,7 +107,7 @@ struct GaitParams {
   // Fraction of single support after which the stance heel rises (foot_roll only).
   double heel_rise = 0.4;
   // Fraction of double support the landed foot spends on its heel before it is flat (foot_roll).
-  double heel_contact = 0.5;
+  double heel_contact = 0.7;
   // How far ahead of the heel edge the reference ZMP enters a flat sole, in sole lengths.
   double heel_zmp_margin = 0.25;
   // Hip height from the legs: the pelvis height is planned as high as every foot on the ground (and
