@@ -1,22 +1,22 @@
 # Human gait preset: heel strike to toe-off, near-straight knees, human timing from one speed.
 #
-# NOT YET WALKABLE (issue 11 in progress): the dry run of this plan spikes at heel strikes and the
-# walk falls at the first one (the heel lands late), so `armswing walk` refuses it as infeasible
-# (exit 1). See the README, "Rolling feet and human timing".
+# Walks 20 steps at 0.8-1.1 m/s today (a 1.75 m, 73 kg body; also 1.95 m, 100 kg at 1.0 m/s).
+# From 1.2 m/s the plan is refused as infeasible, so the preset's speed is 1.0 m/s, not yet a
+# person's preferred 1.3 (README, "Rolling feet and human timing").
 #
-#   gait.speed 1.3 m/s      step length and half period from the human stride time (Grieve 1968,
-#                           scaled to body.height by dynamic similarity): 0.69 m steps every
-#                           0.53 s for a 1.75 m body
+#   gait.speed 1.0 m/s      step length and half period from the human stride time (Grieve 1968,
+#                           scaled to body.height by dynamic similarity): 0.62 m steps every
+#                           0.62 s for a 1.75 m body
 #   double_support_ratio    0.2: double support is 10 % of the stride at each foot transfer
 #   step_width 0.1 m        between the sole centres (people: 0.08-0.12 m)
 #   feet: roll              heel strike 15° toe-up, foot flat, heel rise, toe-off 50° toe-down
 #   hip_height: legs        the pelvis-height task follows the height the legs reach with the
 #                           knees bent 10° (no commanded crouch); standing at leg_extension 0.99
-#   20 steps; stance-foot vertical moment left free
+#   20 steps; stance-foot vertical moment left free (zero falls in step 2 today)
 # One set of gains for every speed and body. Keys not listed keep their defaults.
 gait:
   type: dynamic
-  speed: 1.3               # m/s
+  speed: 1.0               # m/s
   steps: 20
   step_width: 0.1          # m
   double_support_ratio: 0.2

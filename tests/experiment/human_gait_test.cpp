@@ -1,0 +1,91 @@
+// The human preset's walk (configs/human.yaml, 1.0 m/s): 20 steps at the asked speed, every
+// steady stance heel → flat → toe with the sole toe-up at contact and toe-down at toe-off, and a
+// swing knee that flexes like a person's.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "experiment/config.hpp"
+#include "experiment/run_walk.hpp"
+
+namespace armswing::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+// timeseries.csv as columns of text, by header name.
+std::map<std::string, std::vector<std::string>> readColumns(const fs::path& csv_path) {
+  std::ifstream csv(csv_path);
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<std::string>> columns;
+  while (std::getline(csv, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (size_t i = 0; i < names.size() && std::getline(row, cell, ','); ++i) columns[names[i]].push_back(cell);
+  }
+  return columns;
+}
+
+TEST(HumanGait, WalksTwentyStepsHeelToToeAtTheAskedSpeed) {
+  const Config config = loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/human.yaml", {});
+  const fs::path out = fs::temp_directory_path() / ("armswing_human_" + std::to_string(::getpid()));
+  const RunSummary s = runWalk(config, out.string(), false);
+  ASSERT_EQ(s.status, "finished") << s.reason;
+  EXPECT_EQ(s.steps_completed, 20);
+  EXPECT_NEAR(s.distance, s.planned_distance, 0.01 * s.planned_distance);
+
+  auto c = readColumns(out / "timeseries.csv");
+  const size_t n = c["time"].size();
+  ASSERT_GT(n, 1000u);
+  const auto num = [&](const char* col, size_t i) { return std::stod(c[col][i]); };
+  // Steady state: steps 3 to 17.
+  size_t first = n, last = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const int step = std::stoi(c["step"][i]);
+    if (step >= 3 && step <= 17) first = std::min(first, i), last = i;
+  }
+  const double speed = (num("com_x", last) - num("com_x", first)) / (num("time", last) - num("time", first));
+  EXPECT_NEAR(speed, config.gait.speed, 0.05 * config.gait.speed);
+  for (const char* side : {"l", "r"}) {
+    SCOPED_TRACE(side);
+    const std::vector<std::string>& contact = c[std::string("contact_") + side];
+    const std::string pitch = std::string("foot_") + side + "_pitch", knee = std::string("knee_flex_") + side;
+    int stances = 0;
+    for (size_t i = first; i <= last;) {
+      if (contact[i] == "none") {
+        // A swing: its knee flexes to 45° or more.
+        size_t j = i;
+        double knee_peak = 0.0;
+        for (; j <= last && contact[j] == "none"; ++j) knee_peak = std::max(knee_peak, num(knee.c_str(), j));
+        if (i > first && j <= last) EXPECT_GE(knee_peak, 45.0) << "swing at t = " << c["time"][i];
+        i = j;
+        continue;
+      }
+      size_t j = i;
+      std::vector<std::string> phases;
+      for (; j <= last && contact[j] != "none"; ++j)
+        if (phases.empty() || phases.back() != contact[j]) phases.push_back(contact[j]);
+      if (i > first && j <= last) {
+        ++stances;
+        EXPECT_EQ(phases, (std::vector<std::string>{"heel", "flat", "toe"})) << "stance at t = " << c["time"][i];
+        EXPECT_GE(num(pitch.c_str(), i), 10.0) << "initial contact at t = " << c["time"][i];
+        EXPECT_LE(num(pitch.c_str(), j - 1), -20.0) << "toe-off at t = " << c["time"][j - 1];
+      }
+      i = j;
+    }
+    EXPECT_GE(stances, 6);
+  }
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace armswing::experiment
