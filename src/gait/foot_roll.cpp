@@ -87,17 +87,8 @@ void GaitPlan::rollingFeetAt(const Phase& phase, GaitSample& out) const noexcept
       const double theta_lo = liftoffPitch(k), theta_td = touchdownPitch(k);
       const Eigen::Vector3d p_start = soleCentreFromEdge(p_W_liftoff_[i] + x_half, theta_lo, half_L, -1.0);
       const Eigen::Vector3d p_end = soleCentreFromEdge(step.p_W_sole - x_half, theta_td, half_L, 1.0);
-      const Eigen::Vector3d delta_W = p_end - p_start;
-      const Profile s = swingAdvance(phase.tau);
-      const Profile b = swingBump(phase.tau);
-      const double ss = ss_time_, h = p.swing_height;
-      out.p_W_swing = p_start + s.value * delta_W;
-      out.p_W_swing.z() += h * b.value;
-      out.v_W_swing = delta_W * (s.d_dtau / ss);
-      out.v_W_swing.z() += h * b.d_dtau / ss;
-      out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
-      out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
-      pitchRamp(theta_lo, theta_td, phase.tau * ss, kSwingPitchDone * ss, swing, out);
+      swingSole(p_start, p_end, phase.tau, out);
+      pitchRamp(theta_lo, theta_td, phase.tau * ss_time_, kSwingPitchDone * ss_time_, swing, out);
       p_W_sole[swing] = out.p_W_swing;
     }
   }

@@ -214,20 +214,25 @@ void GaitPlan::flatFeetAt(const Phase& phase, GaitSample& out) const noexcept {
   out.p_W_swing = resting ? step.p_W_sole : p_W_liftoff_[i];
   if (phase.single) {
     out.contacts.foot[step.left ? 0 : 1] = FootPhase::None;
-    const Eigen::Vector3d delta_W = step.p_W_sole - p_W_liftoff_[i];
-    const Profile s = swingAdvance(phase.tau);
-    const Profile b = swingBump(phase.tau);
-    const double h = params_.swing_height;
-    const double ss = ss_time_;
-    out.p_W_swing = p_W_liftoff_[i] + s.value * delta_W;
-    out.p_W_swing.z() += h * b.value;
-    out.v_W_swing = delta_W * (s.d_dtau / ss);
-    out.v_W_swing.z() += h * b.d_dtau / ss;
-    out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
-    out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
+    swingSole(p_W_liftoff_[i], step.p_W_sole, phase.tau, out);
   }
   out.p_W_soleL = step.left ? out.p_W_swing : p_W_stance;
   out.p_W_soleR = step.left ? p_W_stance : out.p_W_swing;
+}
+
+void GaitPlan::swingSole(const Eigen::Vector3d& p_W_start, const Eigen::Vector3d& p_W_end, double tau,
+                         GaitSample& out) const noexcept {
+  const Eigen::Vector3d delta_W = p_W_end - p_W_start;
+  const Profile s = swingAdvance(tau);
+  const Profile b = swingBump(tau);
+  const double h = params_.swing_height;
+  const double ss = ss_time_;
+  out.p_W_swing = p_W_start + s.value * delta_W;
+  out.p_W_swing.z() += h * b.value;
+  out.v_W_swing = delta_W * (s.d_dtau / ss);
+  out.v_W_swing.z() += h * b.d_dtau / ss;
+  out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
+  out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
 }
 
 void GaitPlan::sample(double t, GaitSample& out) const noexcept {
