@@ -38,22 +38,34 @@ void framePoint(const robot::RobotView& robot, const TaskSpec& task, Eigen::Ref<
   }
 }
 
-// Rows on selected W axes of a point task: x (3, W), its Jacobian in J6's top rows and J̇q̇.
-double fillAxes(const TaskSpec& task, const TaskTarget& target, double kp, double kd, const Eigen::VectorXd& qd,
-                const Eigen::Vector3d& x, const Eigen::Vector3d& bias, const Eigen::Ref<const Eigen::MatrixXd>& J6,
-                Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::VectorXd> Jdqd, Eigen::Ref<Eigen::VectorXd> xdd_ref) {
+// A task's rows on its W axes: J's rows picked from the 3-row Jacobian J3 (W x, y, z), J̇q̇ from
+// bias (3), and ẍ_ref = ẍ_d + kd (ẋ_d − ẋ) + kp e with e3 the error on each W axis (3; only the
+// task's axes are read). Returns |e| over the task's axes.
+double fillAxisRows(const TaskSpec& task, const TaskTarget& target, double kp, double kd, const Eigen::VectorXd& qd,
+                    const Eigen::Ref<const Eigen::MatrixXd>& J3, const Eigen::Vector3d& bias,
+                    const Eigen::Vector3d& e3, Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::VectorXd> Jdqd,
+                    Eigen::Ref<Eigen::VectorXd> xdd_ref) {
   const int rows = static_cast<int>(task.axes.size());
-  for (int i = 0; i < rows; ++i) J.row(i) = J6.row(task.axes[i]);
+  for (int i = 0; i < rows; ++i) J.row(i) = J3.row(task.axes[i]);
   const RowVector v = J * qd;
   double err2 = 0.0;
   for (int i = 0; i < rows; ++i) {
     const int axis = task.axes[i];
-    const double e = target.x[i] - x[axis];
+    const double e = e3[axis];
     Jdqd[i] = bias[axis];
     xdd_ref[i] = target.a[i] + kd * (target.v[i] - v[i]) + kp * e;
     err2 += e * e;
   }
   return std::sqrt(err2);
+}
+
+// Rows on selected W axes of a point task: x (3, W), its Jacobian in J6's top rows and J̇q̇.
+double fillAxes(const TaskSpec& task, const TaskTarget& target, double kp, double kd, const Eigen::VectorXd& qd,
+                const Eigen::Vector3d& x, const Eigen::Vector3d& bias, const Eigen::Ref<const Eigen::MatrixXd>& J6,
+                Eigen::Ref<Eigen::MatrixXd> J, Eigen::Ref<Eigen::VectorXd> Jdqd, Eigen::Ref<Eigen::VectorXd> xdd_ref) {
+  Eigen::Vector3d e3 = Eigen::Vector3d::Zero();
+  for (int i = 0; i < static_cast<int>(task.axes.size()); ++i) e3[task.axes[i]] = target.x[i] - x[task.axes[i]];
+  return fillAxisRows(task, target, kp, kd, qd, J6.topRows<3>(), bias, e3, J, Jdqd, xdd_ref);
 }
 
 // A frame held at a point fixed in another body: x = p_frame − (p_body + R_body x_d), target 0.
@@ -97,18 +109,8 @@ double fillOrientation(const robot::RobotView& robot, const TaskSpec& task, cons
     R = robot.R_W_body(task.body);
     bias = robot.bodyBiasAcceleration(task.body).tail<3>();
   }
-  const Eigen::Vector3d e = orientationError(target.R, R);
-  const int rows = static_cast<int>(task.axes.size());
-  double err2 = 0.0;
-  for (int i = 0; i < rows; ++i) {
-    const int axis = task.axes[i];
-    J.row(i) = J6.row(3 + axis);
-    const double omega = J.row(i).dot(robot.qvel());
-    Jdqd[i] = bias[axis];
-    xdd_ref[i] = target.a[i] + kd * (target.v[i] - omega) + kp * e[axis];
-    err2 += e[axis] * e[axis];
-  }
-  return std::sqrt(err2);
+  return fillAxisRows(task, target, kp, kd, robot.qvel(), J6.bottomRows<3>(), bias, orientationError(target.R, R), J,
+                      Jdqd, xdd_ref);
 }
 
 // Actuated joint angles: one row per joint, J̇q̇ = 0.
