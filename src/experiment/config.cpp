@@ -368,6 +368,8 @@ void validateConfig(const Config& config) {
     origins[k.name] = "config";
     parseValue(k, formatValue(k.access.get(config)), "config");
   }
+  // Every key counts as given here, so this only checks gait.speed against the step length and
+  // half period (on a copy: resolving must not change the config being validated).
   Config resolved = config;
   resolveSpeed(resolved, origins);
   checkRelations(config, origins);

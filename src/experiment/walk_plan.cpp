@@ -147,14 +147,14 @@ gait::LegGeometry legGeometry(const mjModel* m, const mjData* d, const Eigen::Ve
   const auto at = [&](const char* body) {
     return Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * mj_name2id(m, mjOBJ_BODY, body)));
   };
-  const Eigen::Vector3d p_pelvis = at(names::kPelvis), p_hip = at("thigh_l"), p_knee = at("shank_l"),
-                        p_ankle = at(names::kFootL);
+  const int thigh = mj_name2id(m, mjOBJ_BODY, "thigh_l");
+  const Eigen::Vector3d p_pelvis = at(names::kPelvis), p_hip = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * thigh),
+                        p_knee = at("shank_l"), p_ankle = at(names::kFootL);
   gait::LegGeometry g;
   g.thigh_m = (p_knee - p_hip).norm();
   g.shank_m = (p_ankle - p_knee).norm();
   g.hip_half_width_m = std::abs(p_hip.y() - p_pelvis.y());
   g.p_com_to_pelvis = p_pelvis.head<2>() - p_W_com;
-  const int thigh = mj_name2id(m, mjOBJ_BODY, "thigh_l");
   const Eigen::Vector3d p_leg_com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * thigh);
   g.leg_com_weight = m->body_subtreemass[thigh] / m->body_subtreemass[0] * (p_leg_com - p_hip).norm() /
                      (p_ankle - p_hip).norm();
@@ -206,8 +206,10 @@ gait::GaitParams gaitParams(const Config::Gait& gait, const model::HumanModel& h
   g.toe_off_pitch = gait.toe_off_deg * kDegToRad;
   const Eigen::Vector3d p_com = robot.p_W_com();
   g.hip_from_legs = gait.hip_height == HipHeight::Legs;
-  g.legs = legGeometry(m, d, p_com.head<2>(), sole_sites[0]);
-  g.legs.knee_flex_rad = gait.knee_flex_deg * kDegToRad;
+  if (g.hip_from_legs) {
+    g.legs = legGeometry(m, d, p_com.head<2>(), sole_sites[0]);
+    g.legs.knee_flex_rad = gait.knee_flex_deg * kDegToRad;
+  }
   g.com_height = p_com.z();
   g.gravity_mps2 = -m->opt.gravity[2];
   g.p_W_soleL0 = robot.p_W_site(sole_sites[0]);

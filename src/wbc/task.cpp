@@ -143,9 +143,10 @@ int taskRows(const TaskSpec& task) {
 }
 
 bool taskActive(const TaskSpec& task, const ContactSet& contacts) {
-  const bool single_edge = (contacts[0].type == ContactType::None) != (contacts[1].type == ContactType::None) &&
-                           (contacts[0].type == ContactType::Line5 || contacts[1].type == ContactType::Line5);
-  if (task.off_on_single_edge && single_edge) return false;
+  if (task.off_on_single_edge) {
+    const bool single = (contacts[0].type == ContactType::None) != (contacts[1].type == ContactType::None);
+    if (single && (contacts[0].type == ContactType::Line5 || contacts[1].type == ContactType::Line5)) return false;
+  }
   return task.foot < 0 || contacts[task.foot].type == task.foot_contact;
 }
 
