@@ -13,8 +13,11 @@ namespace armswing::experiment {
 
 namespace {
 
-// Dry-run passes that refine the planned ZMP.
+// Dry-run passes that refine the planned ZMP: flat feet take all of them.
 constexpr int kZmpCorrectionIterations = 3;
+// Rolling feet take more passes: each correction is bounded, so they converge more slowly, and a
+// plan that only just fits the support polygon still falls at 1.2 m/s.
+constexpr int kRollingZmpCorrectionIterations = 8;
 // Largest correction of the planned ZMP per pass and axis for rolling feet, m.
 constexpr double kMaxRollingCorrection_m = 0.05;
 
@@ -226,7 +229,8 @@ CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* q
   CorrectedPlan out{std::move(first), PlanCheck{}};
   gait::GaitParams gp = out.plan->params();
   gait::GaitParams best = gp;
-  for (int iter = 0; iter <= kZmpCorrectionIterations; ++iter) {
+  const int passes = gp.foot_roll ? kRollingZmpCorrectionIterations : kZmpCorrectionIterations;
+  for (int iter = 0; iter <= passes; ++iter) {
     PlanCheck check;
     const std::vector<Eigen::Vector2d> error = dryRun(*out.plan, qpos0, rig, check);
     if (iter > 0 && !(check.cop_error_max_m < out.check.cop_error_max_m)) {
@@ -236,7 +240,7 @@ CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* q
     out.check = check;
     best = gp;
     // Nothing to correct by once the dry run stopped or its CoP error is not finite.
-    if (iter == kZmpCorrectionIterations || !std::isfinite(check.cop_error_max_m)) break;
+    if (iter == passes || !std::isfinite(check.cop_error_max_m)) break;
     gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
     for (size_t k = 0; k < error.size(); ++k) {
       // Rolling feet: a landing's impact spikes the predicted CoP for an instant; it is no error

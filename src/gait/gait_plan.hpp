@@ -104,8 +104,9 @@ struct GaitParams {
   double heel_strike_pitch = 0.26;
   // Sole pitch at toe-off, toe down, rad, as a positive angle (foot_roll only).
   double toe_off_pitch = 0.52;
-  // Fraction of single support after which the stance heel rises (foot_roll only).
-  double heel_rise = 0.4;
+  // Fraction of single support after which the stance heel rises (foot_roll only). People's heel
+  // rises at about 31 % of the gait cycle, half-way through single support (12-50 %).
+  double heel_rise = 0.55;
   // Fraction of double support the landed foot spends on its heel before it is flat (foot_roll).
   double heel_contact = 0.7;
   // How far ahead of the heel edge the reference ZMP enters a flat sole, in sole lengths.
