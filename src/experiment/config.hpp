@@ -39,6 +39,11 @@ enum class FootKind { Flat, Roll };
 // gait::GaitParams::hip_from_legs).
 enum class HipHeight { Hold, Legs };
 
+// control.chest_yaw: hold (the paper's: the chest orientation task holds all three axes) or free
+// (the task holds roll and pitch, W x and y; the chest's turn about W z is left to the null space,
+// where the foot-moment level can use it as it uses the arms).
+enum class ChestYaw { Hold, Free };
+
 // perturb.direction: the push's direction, W +x, −x, +y, −y.
 enum class PushDirection { Forward, Back, Left, Right };
 
@@ -118,6 +123,8 @@ struct Config {
     FootMomentMode foot_moment = FootMomentMode::Free;
     // control.foot_moment_limit: |m_z| bound for `limit`, N*m.
     double foot_moment_limit = 5.0;
+    // control.chest_yaw: hold | free.
+    ChestYaw chest_yaw = ChestYaw::Hold;
     // control.task_kp: task stiffness, 1/s^2.
     double task_kp = 400.0;
     // control.task_kd: task damping, 1/s.
@@ -198,6 +205,7 @@ std::string toString(FootKind feet);
 
 // "hold" | "legs".
 std::string toString(HipHeight mode);
+std::string toString(ChestYaw mode);
 
 // "forward" | "back" | "left" | "right".
 std::string toString(PushDirection direction);

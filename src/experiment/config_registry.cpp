@@ -54,6 +54,12 @@ const std::vector<std::string>& choiceNames(HipHeight) {
   return names;
 }
 
+// Choice names of ChestYaw, in enumerator order.
+const std::vector<std::string>& choiceNames(ChestYaw) {
+  static const std::vector<std::string> names{"hold", "free"};
+  return names;
+}
+
 // Choice names of PushDirection, in enumerator order.
 const std::vector<std::string>& choiceNames(PushDirection) {
   static const std::vector<std::string> names{"forward", "back", "left", "right"};
@@ -199,6 +205,8 @@ std::vector<Key> otherKeys() {
        {}, choiceNames(FootMomentMode{}), "", "stance foot vertical moment"},
       {"control.foot_moment_limit", field<&Config::control, &C::foot_moment_limit>(),
        closed(0, 1000), {}, "N*m", "|m_z| bound for `limit`"},
+      {"control.chest_yaw", field<&Config::control, &C::chest_yaw>(),
+       {}, choiceNames(ChestYaw{}), "", "chest turn about W z: task | null space"},
       {"control.task_kp", field<&Config::control, &C::task_kp>(),
        openLow(0, 1e5), {}, "1/s^2", "task stiffness"},
       {"control.task_kd", field<&Config::control, &C::task_kd>(),
@@ -356,6 +364,8 @@ std::string toString(GaitType type) { return std::get<std::string>(toValue(type)
 std::string toString(FootKind feet) { return std::get<std::string>(toValue(feet)); }
 
 std::string toString(HipHeight mode) { return std::get<std::string>(toValue(mode)); }
+
+std::string toString(ChestYaw mode) { return std::get<std::string>(toValue(mode)); }
 
 std::string toString(PushDirection direction) { return std::get<std::string>(toValue(direction)); }
 

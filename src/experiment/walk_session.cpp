@@ -97,7 +97,7 @@ void WalkSession::buildController(const mjModel* m, const mjData* d) {
   }
   const wbc::Gains gains{config_.control.task_kp, config_.control.task_kd, config_.control.posture_kp,
                          config_.control.posture_kd};
-  std::vector<wbc::TaskSpec> tasks = walkTasks(frames_);
+  std::vector<wbc::TaskSpec> tasks = walkTasks(frames_, config_.control.chest_yaw == ChestYaw::Free);
   arms_->addTasks(m, d, frames_, tasks);
   controller_ = std::make_unique<wbc::WholeBodyController>(*robot_, std::move(tasks), allContactSets(frames_),
                                                            frames_.sole_site, q_nominal, torque_limit, range_margin,

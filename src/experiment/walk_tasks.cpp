@@ -33,14 +33,14 @@ WalkFrames walkFrames(const mjModel* m) {
   return f;
 }
 
-std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& f) {
+std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& f, bool chest_yaw_free) {
   using wbc::TaskKind;
   std::vector<wbc::TaskSpec> t(kWalkTaskCount);
   t[kTaskComX] = {"com_x", TaskKind::Com, -1, -1, -1, {0}, {}, -1, wbc::ContactType::None, true};
   t[kTaskComY] = {"com_y", TaskKind::Com, -1, -1, -1, {1}, {}, -1};
   t[kTaskPelvisZ] = {"pelvis_z", TaskKind::Position, f.pelvis, -1, -1, {2}, {}, -1};
   t[kTaskPelvisOri] = {"pelvis_ori", TaskKind::Orientation, f.pelvis, -1, -1, {0, 1, 2}, {}, -1};
-  t[kTaskChestOri] = {"chest_ori", TaskKind::Orientation, f.torso, -1, -1, {0, 1, 2}, {}, -1};
+  t[kTaskChestOri] = {"chest_ori", TaskKind::Orientation, f.torso, -1, -1, chest_yaw_free ? std::vector<int>{0, 1} : std::vector<int>{0, 1, 2}, {}, -1};
   t[kTaskHeadOri] = {"head_ori", TaskKind::Orientation, f.head, -1, -1, {0, 1, 2}, {}, -1};
   for (int foot = 0; foot < 2; ++foot) {
     const char* side = foot == 0 ? "_l" : "_r";

@@ -51,8 +51,9 @@ enum WalkTask : int {
 double comTaskError(const Eigen::VectorXd& task_error);
 
 // The walk's tasks, indexed by WalkTask. The COM's forward row (com_x) is off in single support on
-// a heel or toe edge; its lateral row (com_y) is always on.
-std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& frames);
+// a heel or toe edge; its lateral row (com_y) is always on. `chest_yaw_free`: the chest task holds
+// only roll and pitch (W x, y), leaving its turn about W z to the null space.
+std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& frames, bool chest_yaw_free = false);
 
 // What the paper's tasks hold still: the upright orientations and the hip height.
 struct PaperHolds {

@@ -66,7 +66,9 @@ TEST(HumanGait, WalksTwentyStepsHeelToToeAtTheAskedSpeed) {
         size_t j = i;
         double knee_peak = 0.0;
         for (; j <= last && contact[j] == "none"; ++j) knee_peak = std::max(knee_peak, num(knee.c_str(), j));
-        if (i > first && j <= last) EXPECT_GE(knee_peak, 45.0) << "swing at t = " << c["time"][i];
+        if (i > first && j <= last) {
+          EXPECT_GE(knee_peak, 45.0) << "swing at t = " << c["time"][i];
+        }
         i = j;
         continue;
       }
