@@ -1,12 +1,16 @@
 // The paper's measures of a walk, over its steady state (steps 3 … N−2: the first two and the
 // last two steps are excluded): arm swing (shoulder flexion ranges and correlations), the stance
 // foot's measured vertical moment in single support, stance-foot yaw slip, and the steady-state
-// extent of the other logged joint angles (body_angles.hpp).
+// extent of the other logged joint angles (body_angles.hpp). And the measures set beside people's
+// (human_compare.hpp): shoulder flexion's stride- and step-frequency amplitudes, each foot's peak
+// free moment over its stance, and the vertical angular-momentum budget (angular_momentum.hpp).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
+#include "experiment/angular_momentum.hpp"
 #include "experiment/walk_session.hpp"
 
 namespace armswing::experiment {
@@ -22,6 +26,24 @@ struct ArmSwingMetrics {
   // Shoulder flexion range (max − min over the whole steady state), deg, [left, right]; the
   // paper's claims use this one.
   double shoulder_range_l = 0.0, shoulder_range_r = 0.0;
+  // Shoulder flexion's smallest and largest steady-state sample, deg, [left, right] (the range's ends).
+  std::array<double, 2> shoulder_min{}, shoulder_max{};
+  // Shoulder flexion's amplitude at the stride frequency and at twice it (the step frequency), deg,
+  // [left, right]: one swing per stride puts it at the first, one per step at the second. Over
+  // whole strides: the window is steps 3 … 3 + 2K − 1, K = `fourier_strides` as many whole strides
+  // (two steps) as the steady state holds; its n samples x_i (10 ms apart) span K stride periods,
+  // and the amplitude at k cycles per window is A_k = (2/n) |Σ_i x_i exp(−2πi·k·i/n)| (a sinusoid
+  // of amplitude A gives A; the mean does not enter). Stride: k = K; step: k = 2K.
+  std::array<double, 2> shoulder_stride_amp{}, shoulder_step_amp{};
+  int fourier_strides = 0;
+  // The window's stride frequency K / (n Δt), Hz.
+  double stride_frequency_Hz = 0.0;
+  // Each foot's peak |free moment about its centre of pressure| (sim::FootWrench::m_z_free) over the
+  // steady-state ticks it stands on, single and double support alike (measured vertical force of
+  // at least kStanceForceMin_N, a force plate's threshold), N·m, [left, right].
+  std::array<double, 2> free_moment_peak{};
+  // The vertical angular-momentum budget over the steady-state samples.
+  AngularMomentumBudget momentum;
   // Shoulder flexion range per stride (two steps, from step 3 on, whole strides inside the steady
   // state): the median over strides, deg, [left, right], and the number of strides.
   double shoulder_stride_range_l = 0.0, shoulder_stride_range_r = 0.0;
@@ -45,6 +67,9 @@ struct ArmSwingMetrics {
   BodyAngles angle_min{}, angle_max{}, angle_range{};
 };
 
+// Vertical ground force above which a foot counts as standing for its peak free moment, N.
+inline constexpr double kStanceForceMin_N = 20.0;
+
 // Accumulates the metrics tick by tick.
 class ArmSwingAccumulator {
  public:
@@ -57,9 +82,18 @@ class ArmSwingAccumulator {
   ArmSwingMetrics result(const std::string& ending) const;
 
  private:
+  // The steady-state extents, correlations, moments and momentum budget of a valid steady state.
+  void fillSteadyState(ArmSwingMetrics& m) const;
+  // The per-stride shoulder flexion ranges.
+  void fillStrides(ArmSwingMetrics& m) const;
+  // Shoulder flexion's stride- and step-frequency amplitudes (NaN when the window has no whole stride).
+  void fillFourier(ArmSwingMetrics& m) const;
+
   int first_step_, last_step_;
   long sample_every_, tick_ = 0;
   std::vector<double> shoulder_l_, shoulder_r_, hip_l_, hip_r_;
+  // Time of each sample, s.
+  std::vector<double> sample_time_;
   // Step index of each sample.
   std::vector<int> sample_step_;
   // True once a tick after the steady state's last step was seen.
@@ -69,6 +103,11 @@ class ArmSwingAccumulator {
   int last_step_seen_ = 0;
   double mz_sum2_ = 0.0, mz_peak_ = 0.0, mz_pred_sum2_ = 0.0;
   long mz_count_ = 0;
+  // Peak |free moment| per foot over its steady-state stance, N·m, and the ticks it stood.
+  std::array<double, 2> free_peak_{0.0, 0.0};
+  std::array<long, 2> stance_ticks_{0, 0};
+  // The angular-momentum budget of the steady-state samples.
+  AngularMomentumTally momentum_;
   // Smallest and largest steady-state sample of each body angle, deg (±∞ before the first).
   BodyAngles angle_min_, angle_max_;
   // Single-support bookkeeping for yaw slip: the stance foot of the previous tick (0 left,

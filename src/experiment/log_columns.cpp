@@ -129,6 +129,23 @@ const std::array kColumns = {
               [](R r) { return angle(r, kPelvisYaw); }},
     LogColumn{"chest_yaw", "deg", "chest (torso body) yaw about W z (atan2 of its x axis), turning left positive", 4,
               [](R r) { return angle(r, kChestYaw); }},
+    // The vertical angular-momentum budget (angular_momentum.hpp); docs/against_people.md lists these.
+    LogColumn{"hz_legs", "N·m·s",
+              "legs' (thighs, shanks, feet) angular momentum about the vertical through the whole-body COM, W z", 6,
+              [](R r) { return r.h_z.h_z_group[kGroupLegs]; }},
+    LogColumn{"hz_arms", "N·m·s",
+              "arms' (upper arms, forearms, hands) angular momentum about the vertical through the whole-body COM, W z",
+              6, [](R r) { return r.h_z.h_z_group[kGroupArms]; }},
+    LogColumn{"hz_trunk", "N·m·s",
+              "trunk's (pelvis, torso, head) angular momentum about the vertical through the whole-body COM, W z", 6,
+              [](R r) { return r.h_z.h_z_group[kGroupTrunk]; }},
+    LogColumn{"hz_total", "N·m·s",
+              "whole body's angular momentum about the vertical through its COM, W z (hz_legs + hz_arms + hz_trunk)", 6,
+              [](R r) { return r.h_z.h_z_total; }},
+    LogColumn{"hz_segments_abs", "N·m·s",
+              "sum over the bodies of the absolute value of each one's angular momentum about that vertical (before they cancel)",
+              6,
+              [](R r) { return r.h_z.h_z_abs_segments; }},
 };
 
 }  // namespace

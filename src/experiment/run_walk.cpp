@@ -219,12 +219,58 @@ nlohmann::ordered_json angleJson(const BodyAngles& deg) {
   return j;
 }
 
+// A measure as JSON: null when it is NaN or infinite (no valid value).
+nlohmann::ordered_json measure(double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nullptr; }
+
+// An extent as JSON: {min, max, range}, deg.
+nlohmann::ordered_json extentJson(double lo, double hi, double range) {
+  return {{"min", measure(lo)}, {"max", measure(hi)}, {"range", measure(range)}};
+}
+
+// The arms' steady-state measures, set beside people's (human_compare.hpp): per arm the extent of
+// shoulder flexion, abduction and rotation and of elbow flexion (the same numbers as
+// shoulder_flex_range_deg and joint_*_deg), shoulder flexion's stride- and step-frequency
+// amplitudes and their ratio, and the correlation with the opposite hip.
+nlohmann::ordered_json armsJson(const ArmSwingMetrics& a) {
+  nlohmann::ordered_json j;
+  const std::array<double, 2> shoulder_range = {a.shoulder_range_l, a.shoulder_range_r};
+  const std::array<double, 2> corr_opposite_hip = {a.corr_shoulder_l_hip_r, a.corr_shoulder_r_hip_l};
+  for (int f = 0; f < 2; ++f) {
+    nlohmann::ordered_json arm;
+    arm["shoulder_flex_deg"] = extentJson(a.shoulder_min[f], a.shoulder_max[f], shoulder_range[f]);
+    for (const auto& [key, angle] : {std::pair{"shoulder_abd_deg", kShoulderAbdL}, std::pair{"shoulder_rot_deg", kShoulderRotL},
+                                     std::pair{"elbow_flex_deg", kElbowFlexL}}) {
+      arm[key] = extentJson(a.angle_min[angle + f], a.angle_max[angle + f], a.angle_range[angle + f]);
+    }
+    arm["shoulder_flex_amplitude_deg"] = {{"stride", measure(a.shoulder_stride_amp[f])},
+                                          {"step", measure(a.shoulder_step_amp[f])},
+                                          {"stride_to_step", measure(a.shoulder_stride_amp[f] / a.shoulder_step_amp[f])}};
+    arm["corr_opposite_hip"] = measure(corr_opposite_hip[f]);
+    j[f == 0 ? "left" : "right"] = arm;
+  }
+  j["stride_frequency_Hz"] = measure(a.stride_frequency_Hz);
+  j["fourier_strides"] = a.fourier_strides;
+  return j;
+}
+
+// The vertical angular-momentum budget's steady-state figures (angular_momentum.hpp), N·m·s.
+nlohmann::ordered_json momentumJson(const AngularMomentumBudget& b) {
+  return {{"rms_Nms",
+           {{"total", measure(b.rms_total)},
+            {"legs", measure(b.rms_group[kGroupLegs])},
+            {"arms", measure(b.rms_group[kGroupArms])},
+            {"trunk", measure(b.rms_group[kGroupTrunk])},
+            {"sum_abs_groups", measure(b.rms_abs_groups)},
+            {"sum_abs_segments", measure(b.rms_abs_segments)}}},
+          {"cancellation", measure(b.cancellation)},
+          {"cancellation_groups", measure(b.cancellation_groups)},
+          {"samples", b.samples}};
+}
+
 }  // namespace
 
 std::string toJson(const RunSummary& s) {
   using nlohmann::ordered_json;
-  // A measure as JSON: null when it is NaN or infinite (no valid value).
-  const auto measure = [](double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(nullptr); };
   ordered_json j;
   j["status"] = s.status;
   j["reason"] = s.reason;
@@ -273,6 +319,11 @@ std::string toJson(const RunSummary& s) {
   j["steady_state"]["joint_range_deg"] = angleJson(a.angle_range);
   j["steady_state"]["joint_min_deg"] = angleJson(a.angle_min);
   j["steady_state"]["joint_max_deg"] = angleJson(a.angle_max);
+  j["steady_state"]["arms"] = armsJson(a);
+  j["steady_state"]["free_moment_peak_Nm"] = {{"left", measure(a.free_moment_peak[0])},
+                                             {"right", measure(a.free_moment_peak[1])},
+                                             {"stance_force_min_N", kStanceForceMin_N}};
+  j["steady_state"]["angular_momentum_z"] = momentumJson(a.momentum);
   j["stance_yaw_slip_deg"] = {{"max", a.yaw_slip_max}, {"total", a.yaw_slip_total}};
   j["mujoco_warnings"] = s.warnings;
   return j.dump(2) + "\n";

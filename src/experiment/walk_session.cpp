@@ -63,6 +63,7 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
   foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
   angle_probe_ = BodyAngleProbe(m);
+  momentum_probe_ = AngularMomentumProbe(m);
 }
 
 void WalkSession::setUpPush(const mjModel* m) {
@@ -159,6 +160,7 @@ SessionStatus WalkSession::tick() {
   }
   r.z_W_pelvis = d->qpos[2];
   angle_probe_.measure(*robot_, r.angles);
+  momentum_probe_.measure(*robot_, r.h_z);
   r.control = &res;
 
   // The push, at the body's centre of mass (MuJoCo's xfrc_applied acts there), over

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "experiment/angular_momentum.hpp"
 #include "experiment/arm_condition.hpp"
 #include "experiment/body_angles.hpp"
 #include "experiment/config.hpp"
@@ -47,6 +48,8 @@ struct TickRecord {
   // Knee, ankle, foot pitch, shoulder abduction and rotation, elbow, pelvis and chest yaw, rad
   // (signs in body_angles.hpp).
   BodyAngles angles{};
+  // Vertical angular momentum about the whole-body COM, per body group and in all, N·m·s.
+  AngularMomentumZ h_z;
   // Measured ground wrench on each foot (sim/ §6).
   std::array<sim::FootWrench, 2> wrench_meas;
   // Predicted wrench (controller, eq. 3) on each foot.
@@ -146,6 +149,8 @@ class WalkSession {
   std::array<int, 2> foot_body_{};
   // The joints and bodies of TickRecord::angles.
   BodyAngleProbe angle_probe_;
+  // The bodies of TickRecord::h_z.
+  AngularMomentumProbe momentum_probe_;
 };
 
 }  // namespace armswing::experiment

@@ -1,7 +1,8 @@
 // The body angles of the log (knee, ankle, foot pitch, shoulder abduction and rotation, elbow,
 // pelvis and chest yaw) and the contact phase columns: each column is in the table with its unit,
 // each angle's sign is the one its column states (one joint set in the default human, the child
-// segment's direction checked), and a short walk logs them finite with the summary's extents.
+// segment's direction checked), and a short walk logs them finite with the summary's extents (and
+// its angular-momentum columns adding up, and the arms' block of the summary agreeing with them).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -197,6 +198,10 @@ TEST(BodyAngleColumns, AShortWalkLogsThemAndTheSummaryTheirRanges) {
     EXPECT_EQ(support == "left", cl != "none" && cr == "none") << "row " << rows;
     EXPECT_EQ(support == "right", cl == "none" && cr != "none") << "row " << rows;
     EXPECT_EQ(support == "double", cl != "none" && cr != "none") << "row " << rows;
+    // The angular-momentum budget's groups add up to the whole body (each printed to 1e-6 N·m·s).
+    const double groups = std::stod(f[at["hz_legs"]]) + std::stod(f[at["hz_arms"]]) + std::stod(f[at["hz_trunk"]]);
+    EXPECT_NEAR(groups, std::stod(f[at["hz_total"]]), 2.5e-6) << "row " << rows;
+    EXPECT_GE(std::stod(f[at["hz_segments_abs"]]) + 2e-6, std::abs(std::stod(f[at["hz_total"]]))) << "row " << rows;
   }
   EXPECT_GT(rows, 100);
   EXPECT_TRUE(seen.count("none") && seen.size() >= 2) << "both swing and contact phases are logged";
@@ -215,6 +220,21 @@ TEST(BodyAngleColumns, AShortWalkLogsThemAndTheSummaryTheirRanges) {
     EXPECT_NEAR(range, hi - lo, 1e-9) << n.joint;
   }
   EXPECT_GT(ss["joint_range_deg"]["knee_flex"]["left"].get<double>(), 5.0) << "the swing leg's knee bends";
+  // The arms' block shows the same extents, and the measures set beside people's are there.
+  for (const char* side : {"left", "right"}) {
+    const nlohmann::json& arm = ss["arms"][side];
+    EXPECT_EQ(arm["shoulder_flex_deg"]["range"], ss["shoulder_flex_range_deg"][side]) << side;
+    EXPECT_NEAR(arm["shoulder_flex_deg"]["max"].get<double>() - arm["shoulder_flex_deg"]["min"].get<double>(),
+                arm["shoulder_flex_deg"]["range"].get<double>(), 1e-9) << side;
+    EXPECT_EQ(arm["elbow_flex_deg"]["min"], ss["joint_min_deg"]["elbow_flex"][side]) << side;
+    EXPECT_EQ(arm["shoulder_rot_deg"]["range"], ss["joint_range_deg"]["shoulder_rot"][side]) << side;
+    EXPECT_GT(arm["shoulder_flex_amplitude_deg"]["stride"].get<double>(), 0.0) << side;
+    EXPECT_GT(ss["free_moment_peak_Nm"][side].get<double>(), 0.0) << side;
+  }
+  EXPECT_EQ(ss["arms"]["fourier_strides"], 1) << "steps 3 and 4: one whole stride";
+  const double cancellation = ss["angular_momentum_z"]["cancellation"].get<double>();
+  EXPECT_GE(cancellation, ss["angular_momentum_z"]["cancellation_groups"].get<double>());
+  EXPECT_LE(cancellation, 1.0);
   fs::remove_all(out);
 }
 

@@ -1,6 +1,6 @@
 // The control tick (robot view update + controller, every support mode and foot-moment policy,
-// and every contact type alone and in mixed pairs) allocates nothing: a counting global
-// operator new watches it.
+// and every contact type alone and in mixed pairs) and the measures a tick records (body angles,
+// the angular-momentum budget) allocate nothing: a counting global operator new watches them.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -9,6 +9,8 @@
 
 #include "../support/contact_sets.hpp"
 #include "../support/human_fixture.hpp"
+#include "experiment/angular_momentum.hpp"
+#include "experiment/body_angles.hpp"
 #include "experiment/config.hpp"
 #include "experiment/walk_session.hpp"
 
@@ -72,6 +74,22 @@ TEST(TickAllocation, EveryContactSetTickAllocatesNothing) {
       EXPECT_EQ(res.status, wbc::ControlStatus::Ok) << name;
     }
   }
+}
+
+TEST(TickAllocation, TheTicksMeasuresAllocateNothing) {
+  test::HumanFixture f;
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  view.update(f.data->qpos, f.data->qvel);
+  const experiment::BodyAngleProbe angles(m);
+  experiment::AngularMomentumProbe momentum(m);
+  experiment::BodyAngles a{};
+  experiment::AngularMomentumZ h;
+  const long before = g_allocations.load();
+  angles.measure(view, a);
+  momentum.measure(view, h);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_NE(h.h_z_abs_segments, 0.0);
 }
 
 }  // namespace
