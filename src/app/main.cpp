@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -15,9 +16,11 @@
 
 #include "cli/cli_parse.hpp"
 #include "experiment/config.hpp"
+#include "experiment/human_compare.hpp"
 #include "experiment/interrupt.hpp"
 #include "experiment/log_columns.hpp"
 #include "experiment/run_walk.hpp"
+#include "experiment/staged_dir.hpp"
 #include "experiment/studies.hpp"
 #include "model/human_model.hpp"
 #include "sim/mujoco_support.hpp"
@@ -27,6 +30,8 @@ extern char** environ;
 using namespace armswing;
 
 namespace {
+
+namespace fs = std::filesystem;
 
 using armswing::cli::kExitBadInput;
 using armswing::cli::kExitInternalError;
@@ -85,6 +90,23 @@ int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) 
   return 0;
 }
 
+// Runs a Python script of src/viz with `args` (the script's path first) under /usr/bin/python3
+// (else python3 on PATH). Returns its exit status, or −1 when it cannot be started.
+int runPython(std::vector<std::string> args) {
+  const char* python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+  args.insert(args.begin(), python);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::fflush(stdout);
+  pid_t pid = -1;
+  if (posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  int raw = 0;
+  while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 1;
+}
+
 // `armswing report`: src/viz/report.py (figures, snapshots, videos, tables) → DIR/report.html.
 // Returns the script's exit status.
 int cmdReport(const std::string& dir, bool video) {
@@ -93,22 +115,56 @@ int cmdReport(const std::string& dir, bool video) {
                        "rerun scripts/setup.sh)\n");
   return 1;
 #else
-  const char* python = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
-  std::vector<std::string> args = {python, ARMSWING_VIZ_DIR "/report.py", dir, "--render", ARMSWING_RENDER_BINARY};
+  std::vector<std::string> args = {ARMSWING_VIZ_DIR "/report.py", dir, "--render", ARMSWING_RENDER_BINARY};
   if (!video) args.push_back("--no-video");
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  if (posix_spawnp(&pid, python, nullptr, nullptr, argv.data(), environ) != 0) {
-    std::fprintf(stderr, "armswing: cannot run %s (apt-get install python3-matplotlib)\n", python);
+  const int status = runPython(args);
+  if (status < 0) {
+    std::fprintf(stderr, "armswing: cannot run python3 (apt-get install python3-matplotlib)\n");
     return 1;
   }
-  int raw = 0;
-  while (::waitpid(pid, &raw, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(raw) ? WEXITSTATUS(raw) : 1;
+  return status;
 #endif
+}
+
+// Writes `text` to `dir`/`name`; throws std::runtime_error naming the file when it cannot.
+void writeText(const fs::path& dir, const char* name, const std::string& text) {
+  std::ofstream f(dir / name);
+  f << text;
+  f.flush();
+  if (!f) throw std::runtime_error(std::string("cannot write ") + name + " in '" + dir.string() + "': " + std::strerror(errno));
+}
+
+// `armswing compare`: a run beside the human reference → OUT/compare.json, compare.md and the
+// figures arm_ranges.png and arm_vs_hip.png (src/viz/compare_plots.py), written whole or not at
+// all; the table on the console, its last line the count inside the bands.
+int cmdCompare(const std::string& run_dir, std::string out_dir, const std::string& reference_path, bool figures) {
+  const experiment::HumanReference reference = experiment::loadHumanReference(
+      reference_path.empty() ? experiment::defaultHumanReferencePath() : reference_path);
+  const nlohmann::json summary = experiment::loadRunSummary(run_dir);
+  if (out_dir.empty()) out_dir = (fs::path(run_dir) / "compare").string();
+  const experiment::Comparison c = experiment::compareWithPeople(run_dir, summary, reference);
+  const fs::path staging = experiment::makeStaging(out_dir);
+  try {
+    writeText(staging, "compare.json", experiment::comparisonJson(c));
+    writeText(staging, "compare.md", experiment::comparisonMarkdown(c));
+    if (figures) {
+      const int status = runPython({ARMSWING_VIZ_DIR "/compare_plots.py", (staging / "compare.json").string(), run_dir,
+                                    "--out", staging.string()});
+      if (status != 0) {
+        throw std::runtime_error("drawing the figures failed (src/viz/compare_plots.py " +
+                                 (status < 0 ? std::string("could not be started") : "exited " + std::to_string(status)) +
+                                 "); nothing was written; --no-figures leaves them out");
+      }
+    }
+    experiment::publish(staging, out_dir, "compare.json", "an armswing compare directory");
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  std::printf("%s: compare.json, compare.md%s\n", out_dir.c_str(), figures ? ", arm_ranges.png, arm_vs_hip.png" : "");
+  std::fputs(experiment::comparisonConsole(c).c_str(), stdout);
+  return 0;
 }
 
 // Where armswing_view is: the path it was built at, else beside this executable; empty when neither exists.
@@ -260,8 +316,10 @@ struct CommandLine {
   bool report_no_video = false;
   std::string sweep_out = "runs/sweep", vary;
   std::string columns_format = "markdown";
+  std::string compare_run, compare_out, compare_reference;
+  bool compare_no_figures = false;
   CLI::App *walk = nullptr, *model = nullptr, *reproduce = nullptr, *report = nullptr, *sweep = nullptr,
-           *view = nullptr, *columns = nullptr;
+           *view = nullptr, *columns = nullptr, *compare = nullptr;
 };
 
 // Defines walk, model, reproduce and report.
@@ -296,7 +354,7 @@ void addRunCommands(CLI::App& app, CommandLine& c, const std::string& keys_help)
   c.report->add_flag("--no-video", c.report_no_video, "Leave the videos out (faster)");
 }
 
-// Defines sweep, view and columns.
+// Defines sweep, view, columns and compare.
 void addStudyCommands(CLI::App& app, CommandLine& c, const std::string& keys_help) {
   c.sweep = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value. A point "
                                         "that falls, fails or is infeasible is data: it is marked in the table (its "
@@ -322,6 +380,17 @@ void addStudyCommands(CLI::App& app, CommandLine& c, const std::string& keys_hel
   c.columns->add_option("--format", c.columns_format, "markdown (a table) or names (one per line)")
       ->check(CLI::IsMember({"markdown", "names"}))
       ->capture_default_str();
+
+  c.compare = app.add_subcommand("compare", "Set a walk beside people: each measure of the human reference (value, "
+                                            "source, band) next to the run's, inside or outside; writes compare.json, "
+                                            "compare.md, arm_ranges.png and arm_vs_hip.png. Exits 0 when the "
+                                            "comparison was made, whatever it shows; 2 for a missing run or summary");
+  c.compare->add_option("RUN_DIR", c.compare_run, "A run directory written by `armswing walk` (holds summary.json)")
+      ->required();
+  c.compare->add_option("--out", c.compare_out, "Directory to write (default: RUN_DIR/compare)");
+  c.compare->add_option("--reference", c.compare_reference,
+                        "Human reference file (default: the shipped data/human_arm_reference.yaml)");
+  c.compare->add_flag("--no-figures", c.compare_no_figures, "Leave the figures out (no Python needed)");
 }
 
 }  // namespace
@@ -352,6 +421,7 @@ int main(int argc, char** argv) {
     if (*c.sweep) return cmdSweep(c.config_path, c.sets, c.vary, c.sweep_out, c.jobs);
     if (*c.view) return cmdView(c.view->remaining());
     if (*c.columns) return cmdColumns(c.columns_format);
+    if (*c.compare) return cmdCompare(c.compare_run, c.compare_out, c.compare_reference, !c.compare_no_figures);
     return 0;
   });
 }

@@ -9,10 +9,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "experiment/interrupt.hpp"
 #include "experiment/log_columns.hpp"
+#include "experiment/staged_dir.hpp"
 #include "experiment/walk_session.hpp"
 
 namespace armswing::experiment {
@@ -35,32 +35,6 @@ struct Rms {
 std::runtime_error writeError(const std::string& file, const std::string& out_dir) {
   return std::runtime_error("cannot write " + file + " of run directory '" + out_dir + "': " + std::strerror(errno) +
                             "; nothing was written there (free disk space or choose another --out)");
-}
-
-// A fresh staging directory beside `out_dir`.
-fs::path makeStaging(const fs::path& out_dir) {
-  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
-  std::error_code ec;
-  fs::create_directories(parent, ec);
-  const std::string stem = "." + out_dir.filename().string() + ".partial-";
-  for (int i = 0; i < 1000; ++i) {
-    fs::path p = parent / (stem + std::to_string(::getpid()) + "-" + std::to_string(i));
-    if (fs::create_directory(p, ec)) return p;
-  }
-  throw std::runtime_error("cannot create a staging directory in '" + parent.string() + "': " + ec.message());
-}
-
-// Moves a finished staging directory to `out_dir`, replacing an earlier run directory there.
-void publish(const fs::path& staging, const fs::path& out_dir) {
-  if (fs::exists(out_dir)) {
-    const bool empty = fs::is_directory(out_dir) && fs::is_empty(out_dir);
-    if (!empty && !fs::exists(out_dir / "summary.json")) {
-      throw std::runtime_error("--out '" + out_dir.string() +
-                               "' exists and is not an armswing run directory; choose another path");
-    }
-    fs::remove_all(out_dir);
-  }
-  fs::rename(staging, out_dir);
 }
 
 // What a walk's ticks add up to: task-tracking RMS, peak torques, ticks in a range margin, and
@@ -373,7 +347,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
       js.flush();
       if (!js) throw writeError("summary.json", out_dir);
     }
-    publish(staging, out_dir);
+    publish(staging, out_dir, "summary.json", "an armswing run directory");
   } catch (...) {
     std::error_code ec;
     fs::remove_all(staging, ec);

@@ -2,7 +2,7 @@
 # Viz.Plots: src/viz/plots.py draws every figure of a small walk and of tiny sweeps as PNG and
 # SVG, and rejects directories that are not armswing runs with exit status 2 (no traceback). The
 # leg-joints-over-a-stride figure is drawn with a note for a walk without a steady stride and from
-# the strides of a static walk that has two.
+# the strides of a static walk that has two; `armswing compare` draws its two figures of that walk.
 # Usage: plots_test.sh SOURCE_DIR ARMSWING_BINARY [PYTHON]
 # Exits 77 (CTest: skipped) when no Python 3 with matplotlib is installed.
 set -euo pipefail
@@ -99,6 +99,18 @@ grep -q "mean of 2 steady stride(s)" "$work/static/figures/leg_joints_stride.svg
   fail "leg_joints_stride of the static walk does not show its two steady strides"
 grep -q "knee flexion = −knee_angle" "$work/static/figures/leg_joints_stride.svg" ||
   fail "leg_joints_stride lacks the human knee curve"
+
+echo "Viz.Plots: armswing compare's figures (src/viz/compare_plots.py) of the static walk"
+"$bin" compare "$work/static" --out "$work/static_compare" > "$work/compare.log" 2>&1 ||
+  { cat "$work/compare.log" >&2; fail "armswing compare failed"; }
+for name in arm_ranges arm_vs_hip; do
+  png="$work/static_compare/$name.png"
+  [ -f "$png" ] || fail "armswing compare wrote no $png"
+  size=$(wc -c < "$png")
+  [ "$size" -gt 10240 ] || fail "$png is only $size bytes"
+  echo "  ok $name (.png $size bytes)"
+done
+tail -n 1 "$work/compare.log" | grep -q "measures inside the human bands" || fail "compare's last line is not the count"
 
 echo "Viz.Plots: sweep figures"
 run_plots limit sweep "$work/limit"
