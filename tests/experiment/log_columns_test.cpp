@@ -1,5 +1,5 @@
-// The one column table of timeseries.csv: the header a walk writes, the column tables of the README
-// and docs/against_people.md and the columns plots.py requires all come from (or are checked against) it.
+// The one column table of timeseries.csv: the header a walk writes, the README's column table and
+// the columns plots.py requires all come from (or are checked against) it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -50,32 +50,15 @@ TEST(LogColumns, TheHeaderIsTheTable) {
   EXPECT_EQ(std::string(buf), expected + "\n");
 }
 
-// The text of `doc` between its markers `begin` and `end` (a failure names the missing marker).
-std::string between(const std::string& doc, const std::string& name, const std::string& begin, const std::string& end) {
-  const size_t a = doc.find(begin), b = doc.find(end);
-  EXPECT_NE(a, std::string::npos) << name << " lacks the marker " << begin;
-  EXPECT_NE(b, std::string::npos) << name << " lacks the marker " << end;
-  if (a == std::string::npos || b == std::string::npos || b < a) return "";
-  return doc.substr(a + begin.size(), b - a - begin.size());
-}
-
-// The README's table holds the first columns of `armswing columns`, docs/against_people.md's the
-// rest (the angular-momentum budget's, documented beside the measures they serve): together they
-// are its output, header once, every row once and in order.
-TEST(LogColumns, TheReadmeAndAgainstPeopleShowTheTable) {
-  const std::string readme = between(slurp(std::string(ARMSWING_SOURCE_DIR) + "/README.md"), "README.md",
-                                     "<!-- timeseries columns: the output of `armswing columns` -->\n",
-                                     "<!-- end of timeseries columns -->");
-  const std::string people =
-      between(slurp(std::string(ARMSWING_SOURCE_DIR) + "/docs/against_people.md"), "docs/against_people.md",
-              "<!-- timeseries columns, continued: the rest of `armswing columns` -->\n",
-              "<!-- end of timeseries columns, continued -->");
-  const std::string header = "| column | unit | meaning |\n|---|---|---|\n";
-  ASSERT_EQ(people.substr(0, header.size()), header) << "docs/against_people.md's table starts with the header";
-  EXPECT_EQ(readme + people.substr(header.size()), logColumnsMarkdown())
-      << "README.md's column table followed by docs/against_people.md's differs from `armswing columns`: paste its "
-         "output between the markers (the rows up to chest_yaw in the README, the header and the rest in "
-         "docs/against_people.md)";
+TEST(LogColumns, TheReadmeShowsTheTable) {
+  const std::string readme = slurp(std::string(ARMSWING_SOURCE_DIR) + "/README.md");
+  const std::string begin = "<!-- timeseries columns: the output of `armswing columns` -->\n";
+  const std::string end = "<!-- end of timeseries columns -->";
+  const size_t a = readme.find(begin), b = readme.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), logColumnsMarkdown())
+      << "README.md's column table differs from `armswing columns`: paste its output between the markers";
 }
 
 TEST(LogColumns, PlotsRequireOnlyColumnsOfTheTable) {
