@@ -206,7 +206,7 @@ std::vector<Key> otherKeys() {
       {"control.foot_moment_limit", field<&Config::control, &C::foot_moment_limit>(),
        closed(0, 1000), {}, "N*m", "|m_z| bound for `limit`"},
       {"control.chest_yaw", field<&Config::control, &C::chest_yaw>(),
-       {}, choiceNames(ChestYaw{}), "", "chest W z turn: task | null space"},
+       {}, choiceNames(ChestYaw{}), "", "chest yaw: task | null space"},
       {"control.task_kp", field<&Config::control, &C::task_kp>(),
        openLow(0, 1e5), {}, "1/s^2", "task stiffness"},
       {"control.task_kd", field<&Config::control, &C::task_kd>(),
