@@ -1,7 +1,8 @@
 # Human gait preset: heel strike to toe-off, near-straight knees, human timing from one speed.
 #
-# Walks 20 steps at 0.8-1.1 m/s today (a 1.75 m, 73 kg body; also 1.95 m, 100 kg at 1.0 m/s).
-# From 1.2 m/s the plan is refused as infeasible, so the preset's speed is 1.0 m/s, not yet a
+# Walks 20 steps at 0.8-1.2 m/s today (a 1.75 m, 73 kg body; also 1.95 m / 100 kg and a 1.55 m /
+# 50 kg female at 1.0 m/s). 1.3 m/s walks only with the stance moment limited to 12 N·m
+# (control.foot_moment=limit); the preset keeps the moment free and 1.0 m/s, not yet a
 # person's preferred 1.3 (README, "Rolling feet and human timing").
 #
 #   gait.speed 1.0 m/s      step length and half period from the human stride time (Grieve 1968,
@@ -12,7 +13,8 @@
 #   feet: roll              heel strike 15° toe-up, foot flat, heel rise, toe-off 50° toe-down
 #   hip_height: legs        the pelvis-height task follows the height the legs reach with the
 #                           knees bent 10° (no commanded crouch); standing at leg_extension 0.99
-#   20 steps; stance-foot vertical moment left free (zero falls in step 2 today)
+#   20 steps; stance-foot vertical moment left free (zero falls in step 3 today); pelvis and
+#                           chest keep the paper's orientation tasks (control.chest_yaw: hold)
 # One set of gains for every speed and body. Keys not listed keep their defaults.
 gait:
   type: dynamic
