@@ -21,7 +21,9 @@ class ConfigError : public std::runtime_error {
 };
 
 // How the stance foot's vertical reaction moment is treated in single support.
-enum class FootMomentMode { Free, Zero, Limit };
+// share: the foot keeps control.foot_moment_share of the moment the tasks and posture would give it,
+// and the null space (the arms) cancels the rest.
+enum class FootMomentMode { Free, Zero, Limit, Share };
 
 // gait.type: which standing crouch the walk starts from. The plan itself is the same for both
 // (ZMP preview control; the presets differ by their timing keys): the standing pelvis is set low
@@ -123,6 +125,8 @@ struct Config {
     FootMomentMode foot_moment = FootMomentMode::Free;
     // control.foot_moment_limit: |m_z| bound for `limit`, N*m.
     double foot_moment_limit = 5.0;
+    // control.foot_moment_share: the share of the moment the foot keeps for `share`, 0..1.
+    double foot_moment_share = 0.5;
     // control.chest_yaw: hold | free.
     ChestYaw chest_yaw = ChestYaw::Hold;
     // control.task_kp: task stiffness, 1/s^2.
@@ -133,6 +137,10 @@ struct Config {
     double posture_kp = 25.0;
     // control.posture_kd: posture damping, 1/s.
     double posture_kd = 10.0;
+    // control.shoulder_flex_kp, control.shoulder_kp (adduction and rotation), control.elbow_kp:
+    // the posture stiffness of those arm joints, 1/s², critically damped (2√kp, 1/s); negative:
+    // control.posture_kp and posture_kd.
+    double shoulder_flex_kp = -1.0, shoulder_kp = -1.0, elbow_kp = -1.0;
   } control;
 
   // arms.* keys (experiment/arm_condition.hpp turns them into tasks).

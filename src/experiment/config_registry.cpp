@@ -32,7 +32,7 @@ const std::vector<std::string>& choiceNames(model::Sex) {
 
 // Choice names of FootMomentMode, in enumerator order.
 const std::vector<std::string>& choiceNames(FootMomentMode) {
-  static const std::vector<std::string> names{"free", "zero", "limit"};
+  static const std::vector<std::string> names{"free", "zero", "limit", "share"};
   return names;
 }
 
@@ -205,6 +205,8 @@ std::vector<Key> otherKeys() {
        {}, choiceNames(FootMomentMode{}), "", "stance foot vertical moment"},
       {"control.foot_moment_limit", field<&Config::control, &C::foot_moment_limit>(),
        closed(0, 1000), {}, "N*m", "|m_z| bound for `limit`"},
+      {"control.foot_moment_share", field<&Config::control, &C::foot_moment_share>(),
+       closed(0, 1), {}, "", "share of m_z kept (`share`)"},
       {"control.chest_yaw", field<&Config::control, &C::chest_yaw>(),
        {}, choiceNames(ChestYaw{}), "", "chest yaw: task | null space"},
       {"control.task_kp", field<&Config::control, &C::task_kp>(),
@@ -215,6 +217,12 @@ std::vector<Key> otherKeys() {
        closed(0, 1e4), {}, "1/s^2", "posture stiffness"},
       {"control.posture_kd", field<&Config::control, &C::posture_kd>(),
        closed(0, 1e3), {}, "1/s", "posture damping"},
+      {"control.shoulder_flex_kp", field<&Config::control, &C::shoulder_flex_kp>(),
+       negativeOrOpenLow(0, 1e4), {}, "1/s^2", "shoulder flexion posture"},
+      {"control.shoulder_kp", field<&Config::control, &C::shoulder_kp>(),
+       negativeOrOpenLow(0, 1e4), {}, "1/s^2", "shoulder add./rot. posture"},
+      {"control.elbow_kp", field<&Config::control, &C::elbow_kp>(),
+       negativeOrOpenLow(0, 1e4), {}, "1/s^2", "elbow posture"},
       {"arms.task", field<&Config::arms, &A::task>(),
        {}, choiceNames(ArmTask{}), "", "arm condition of the walk"},
       {"arms.amplitude", field<&Config::arms, &A::amplitude_deg>(),

@@ -1,13 +1,21 @@
-// The controller's foot-moment policy for a config's control.foot_moment and
-// control.foot_moment_limit: one translation, used by the walk and the live viewer.
+// The controller's foot-moment policy for a config's control.foot_moment, foot_moment_limit and
+// foot_moment_share, and the arm joints' posture stiffness: one translation, used by the walk and
+// the live viewer.
 #pragma once
+
+#include <string>
 
 #include "experiment/config.hpp"
 #include "wbc/controller.hpp"
 
 namespace armswing::experiment {
 
-// free: not limited; zero: limited to 0 N·m; limit: limited to control.foot_moment_limit N·m.
+// free: not limited; zero: limited to 0 N·m; limit: limited to control.foot_moment_limit N·m;
+// share: the foot keeps control.foot_moment_share of its free moment, unbounded.
 wbc::FootMomentPolicy footMomentPolicy(const Config::Control& control);
+
+// The posture stiffness (1/s²) that control.shoulder_flex_kp, shoulder_kp or elbow_kp gives the
+// joint named `joint`, or −1 where the joint keeps control.posture_kp/kd.
+double armPostureKp(const Config::Control& control, const std::string& joint);
 
 }  // namespace armswing::experiment

@@ -58,6 +58,11 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   robot_->update(d->qpos, d->qvel);
 
   controller_->setFootMomentPolicy(footMomentPolicy(config.control));
+  // Arm joints with their own posture stiffness (critically damped).
+  for (std::size_t i = 0; i < human_.joints.size(); ++i) {
+    const double kp = armPostureKp(config.control, human_.joints[i].name);
+    if (kp >= 0.0) controller_->setJointPostureGains(static_cast<int>(i), kp, 2.0 * std::sqrt(kp));
+  }
 
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};

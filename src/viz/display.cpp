@@ -67,6 +67,11 @@ std::string conditionLabel(const experiment::Config& config) {
     std::snprintf(bound, sizeof(bound), " %.3g N m", config.control.foot_moment_limit);
     label += bound;
   }
+  if (config.control.foot_moment == experiment::FootMomentMode::Share) {
+    char share[32];
+    std::snprintf(share, sizeof(share), " %.0f %%", 100.0 * config.control.foot_moment_share);
+    label += share;
+  }
   return label;
 }
 

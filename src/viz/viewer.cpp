@@ -82,6 +82,11 @@ std::string modeText(const experiment::Config& c) {
       std::snprintf(text, sizeof(text), "LIMIT (|stance m_z| <= %.3g N m)", c.control.foot_moment_limit);
       return text;
     }
+    case FootMomentMode::Share: {
+      char text[64];
+      std::snprintf(text, sizeof(text), "SHARE (stance keeps %.0f %% of m_z)", 100.0 * c.control.foot_moment_share);
+      return text;
+    }
   }
   return "?";
 }

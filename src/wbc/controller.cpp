@@ -106,6 +106,8 @@ WholeBodyController::WholeBodyController(const robot::RobotView& robot, std::vec
       torque_limit_(torque_limit),
       range_margin_(range_margin),
       gains_(gains),
+      posture_kp_(Eigen::VectorXd::Constant(robot.nu(), gains.posture_kp)),
+      posture_kd_(Eigen::VectorXd::Constant(robot.nu(), gains.posture_kd)),
       n_(robot.nv()),
       k_(robot.nu()) {
   for (const ContactSet& set : contact_sets) modes_.push_back(std::make_unique<ModeWorkspace>(robot, set, tasks_));
@@ -207,7 +209,7 @@ void WholeBodyController::postureTorque(ModeWorkspace& w) {
   const mjtNum* qpos = robot_.data()->qpos;
   const Eigen::Map<const Eigen::VectorXd> q_act(qpos + robot::kBaseQposDim, k_);
   const auto qd_act = robot_.qvel().tail(k_);
-  w.qdd_post = gains_.posture_kp * (q_nominal_ - q_act) - gains_.posture_kd * qd_act;
+  w.qdd_post = posture_kp_.cwiseProduct(q_nominal_ - q_act) - posture_kd_.cwiseProduct(qd_act);
   // Range keeping: inside range_margin of a joint's range limit, a stiff spring and damper push
   // it back, so null-space motion (the arms) does not rest on a limit the controller does not model.
   for (int i = 0; i < k_; ++i) {
@@ -223,6 +225,14 @@ void WholeBodyController::postureTorque(ModeWorkspace& w) {
   cs.applyPhiPinv(w.qdd_post, w.tau_post);
 }
 
+void WholeBodyController::setJointPostureGains(int joint, double kp, double kd) {
+  if (joint < 0 || joint >= k_ || !(kp >= 0.0) || !(kd >= 0.0))
+    throw std::invalid_argument("setJointPostureGains: joint " + std::to_string(joint) + " of " + std::to_string(k_) +
+                                ", kp " + std::to_string(kp) + ", kd " + std::to_string(kd) + " (need >= 0)");
+  posture_kp_[joint] = kp;
+  posture_kd_[joint] = kd;
+}
+
 void WholeBodyController::momentLevel(ModeWorkspace& w) {
   // Stance-foot vertical moment (eqs. 13-17): m_z = w·λ about the stance contact's site.
   const ContactSpace& cs = w.cs;
@@ -236,7 +246,7 @@ void WholeBodyController::momentLevel(ModeWorkspace& w) {
   const double gPhig = w.g.dot(w.tmp_k);
   const double m_z_task = w.mz_weights.dot(cs.lambdaDrift()) - w.g.dot(w.tau_task);
   const double m_z_free = m_z_task - w.G.dot(w.tau_post);
-  const double m_d = std::clamp(m_z_free, -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
+  const double m_d = std::clamp(moment_policy_.share * m_z_free, -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
   result_.m_z_task = m_z_task;
   // Relative test (an absolute one depends on the body's mass and size): N* is a Φ⁻¹-orthogonal
   // projector (Φ⁻¹N* = Φ⁻¹ − J*ᵀΛ*J* is symmetric), so GΦ⁻¹Gᵀ / gΦ⁻¹gᵀ ∈ [0, 1] is the share of

@@ -32,6 +32,10 @@ struct FootMomentPolicy {
   bool limited = false;
   // |m_z| bound when limited, N·m (0 = the paper's zero-moment constraint).
   double limit_Nm = 0.0;
+  // Share of the moment the tasks and posture would give (m_z,free) that the foot keeps when
+  // limited, 0..1: m_d = clamp(share · m_z,free, ±limit_Nm). 1 with a bound is the paper's `limit`;
+  // below 1 with an infinite bound the null space cancels the rest, (1 − share) · m_z,free.
+  double share = 1.0;
 };
 
 // What the controller is asked for on one tick (make one with WholeBodyController::makeReference).
@@ -101,6 +105,9 @@ class WholeBodyController {
 
   // Sets how the stance foot's vertical moment is treated from the next tick on.
   void setFootMomentPolicy(const FootMomentPolicy& policy) { moment_policy_ = policy; }
+  // Posture stiffness (1/s²) and damping (1/s) of actuated joint `joint` (0..k−1) in place of
+  // Gains::posture_kp/kd. Throws std::invalid_argument for a joint out of range or a negative gain.
+  void setJointPostureGains(int joint, double kp, double kd);
 
   // A reference with a target sized for every task (allocates; build once, fill every tick).
   TaskReference makeReference() const;
@@ -165,6 +172,8 @@ class WholeBodyController {
   // The moment level is dropped when G Φ⁻¹ Gᵀ < this × g Φ⁻¹ gᵀ (dimensionless; see compute()).
   static constexpr double kMomentAuthorityTolerance = 1e-12;
   Gains gains_;
+  // Posture stiffness (1/s²) and damping (1/s) per actuated joint (k): Gains' unless set per joint.
+  Eigen::VectorXd posture_kp_, posture_kd_;
   FootMomentPolicy moment_policy_;
   int n_, k_;
   std::vector<std::unique_ptr<ModeWorkspace>> modes_;

@@ -454,7 +454,7 @@ TEST(Config, EqualityComparesEveryKey) {
 TEST(Config, HelpListsEveryKey) {
   const std::string help = configKeysHelp();
   const std::vector<std::string> names = configKeyNames();
-  EXPECT_EQ(names.size(), 38u);
+  EXPECT_EQ(names.size(), 42u);
   EXPECT_EQ(names.front(), "body.height");
   for (const std::string& name : names)
     EXPECT_NE(help.find("  " + name + " "), std::string::npos) << name;
@@ -474,6 +474,7 @@ TEST(Config, FootMomentModeNames) {
   EXPECT_EQ(toString(FootMomentMode::Free), "free");
   EXPECT_EQ(toString(FootMomentMode::Zero), "zero");
   EXPECT_EQ(toString(FootMomentMode::Limit), "limit");
+  EXPECT_EQ(toString(FootMomentMode::Share), "share");
 }
 
 TEST(Config, EnumNames) {
