@@ -91,7 +91,7 @@ def draw_ranges(ax, rows):
     ax.set_ylim(0, top)
     ax.set_ylabel("steady-state range, max − min (°)")
     ax.set_title("(a) ranges against the human bands", fontsize=10, loc="left")
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=8, loc="upper right")
     ax.grid(True, axis="y", lw=0.4, alpha=0.5)
 
 
