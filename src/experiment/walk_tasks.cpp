@@ -40,7 +40,8 @@ std::vector<wbc::TaskSpec> walkTasks(const WalkFrames& f, bool chest_yaw_free) {
   t[kTaskComY] = {"com_y", TaskKind::Com, -1, -1, -1, {1}, {}, -1};
   t[kTaskPelvisZ] = {"pelvis_z", TaskKind::Position, f.pelvis, -1, -1, {2}, {}, -1};
   t[kTaskPelvisOri] = {"pelvis_ori", TaskKind::Orientation, f.pelvis, -1, -1, {0, 1, 2}, {}, -1};
-  t[kTaskChestOri] = {"chest_ori", TaskKind::Orientation, f.torso, -1, -1, chest_yaw_free ? std::vector<int>{0, 1} : std::vector<int>{0, 1, 2}, {}, -1};
+  const std::vector<int> chest_axes = chest_yaw_free ? std::vector<int>{0, 1} : std::vector<int>{0, 1, 2};
+  t[kTaskChestOri] = {"chest_ori", TaskKind::Orientation, f.torso, -1, -1, chest_axes, {}, -1};
   t[kTaskHeadOri] = {"head_ori", TaskKind::Orientation, f.head, -1, -1, {0, 1, 2}, {}, -1};
   for (int foot = 0; foot < 2; ++foot) {
     const char* side = foot == 0 ? "_l" : "_r";
