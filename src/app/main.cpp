@@ -22,6 +22,7 @@
 #include "experiment/run_walk.hpp"
 #include "experiment/staged_dir.hpp"
 #include "experiment/studies.hpp"
+#include "experiment/study.hpp"
 #include "model/human_model.hpp"
 #include "sim/mujoco_support.hpp"
 
@@ -304,6 +305,73 @@ int cmdSweep(const std::string& config_path, const std::vector<std::string>& set
   return 0;
 }
 
+// Draws DIR/figures/ from DIR/study.json (src/viz/study_plots.py) into a staging directory that
+// replaces the old figures when done; keeps them when they were drawn from the same study.json.
+// Throws std::runtime_error when Python or matplotlib fails (the table is written already).
+void drawStudyFigures(const fs::path& out) {
+  const auto slurp = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  const std::string table = slurp(out / "study.json");
+  if (fs::exists(out / "figures" / "source.json") && slurp(out / "figures" / "source.json") == table) return;
+  const fs::path staging = experiment::makeStaging(out / "figures");
+  try {
+    const int status =
+        runPython({ARMSWING_VIZ_DIR "/study_plots.py", (out / "study.json").string(), "--out", staging.string()});
+    if (status != 0) {
+      throw std::runtime_error("drawing the study's figures failed (src/viz/study_plots.py " +
+                               (status < 0 ? std::string("could not be started") : "exited " + std::to_string(status)) +
+                               "; needs /usr/bin/python3 with matplotlib: apt-get install python3-matplotlib); the "
+                               "table is written, the figures are not; --no-figures leaves them out");
+    }
+    writeText(staging, "source.json", table);
+    experiment::publish(staging, out / "figures", "source.json", "an armswing study figures directory");
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
+}
+
+// `armswing study`: grids × samples, every point validated first; --dry-run lists the points.
+int cmdStudy(experiment::StudyRequest request, const std::vector<std::string>& grids,
+             const std::vector<std::string>& samples, int jobs, bool resume, bool dry_run, bool figures) {
+  for (const std::string& g : grids) request.grids.push_back(experiment::parseGridAxis(g, "--grid"));
+  for (const std::string& s : samples) request.sample_axes.push_back(experiment::parseSampleAxis(s));
+  const std::vector<experiment::PreparedPoint> points = experiment::prepareStudy(request);
+  if (dry_run) {
+    std::printf("%zu points (dry run: nothing walked, nothing written)\n", points.size());
+    for (const experiment::PreparedPoint& p : points) {
+      std::printf("  %s ", p.point.id.c_str());
+      for (const auto& [key, value] : p.point.values) std::printf(" %s=%s", key.c_str(), value.c_str());
+      std::printf("\n");
+    }
+    return 0;
+  }
+  const experiment::StudyOutcome o =
+      experiment::runStudy(request, points, parallelJobs(jobs), resume, true);
+  std::printf("%s/study.csv, study.json: %zu points (%d walked, %d kept from before)\n", request.out_dir.c_str(),
+              points.size(), o.walked, o.reused);
+  int not_finished = 0;
+  for (const auto& r : o.rows) {
+    const std::string status = r["status"].get<std::string>();
+    if (status == "finished") continue;
+    ++not_finished;
+    std::printf("  ** %s: %s%s%s\n", r["point"].get<std::string>().c_str(), status.c_str(),
+                r["reason"].get<std::string>().empty() ? "" : " — ", r["reason"].get<std::string>().c_str());
+  }
+  // A point that falls is data: the study itself succeeded.
+  if (not_finished > 0) std::printf("  %d of %zu points did not finish (listed above)\n", not_finished, points.size());
+  if (figures) {
+    drawStudyFigures(request.out_dir);
+    std::printf("%s/figures/\n", request.out_dir.c_str());
+  }
+  return 0;
+}
+
 // Every option of every subcommand, and the subcommands themselves once defined.
 struct CommandLine {
   std::string config_path, out_dir = "runs/walk", model_out = "human.xml";
@@ -318,8 +386,13 @@ struct CommandLine {
   std::string columns_format = "markdown";
   std::string compare_run, compare_out, compare_reference;
   bool compare_no_figures = false;
+  experiment::StudyRequest study;
+  std::vector<std::string> study_grids, study_samples;
+  std::string study_backend = "local";
+  bool study_resume = false, study_dry_run = false, study_no_figures = false;
   CLI::App *walk = nullptr, *model = nullptr, *reproduce = nullptr, *report = nullptr, *sweep = nullptr,
-           *view = nullptr, *columns = nullptr, *compare = nullptr;
+           *view = nullptr, *columns = nullptr, *compare = nullptr,
+           *study = nullptr;
 };
 
 // Defines walk, model, reproduce and report.
@@ -352,6 +425,29 @@ void addRunCommands(CLI::App& app, CommandLine& c, const std::string& keys_help)
       ->required()
       ->check(CLI::ExistingDirectory);
   c.report->add_flag("--no-video", c.report_no_video, "Leave the videos out (faster)");
+}
+
+// Defines study.
+void addStudyCommand(CLI::App& app, CommandLine& c, const std::string& keys_help) {
+  c.study = app.add_subcommand("study", "Walk every point of grids (multiplied) × sampled values into DIR/points/<id>/ "
+                                        "and tabulate them: DIR/study.csv, study.json, figures/. A point that falls, "
+                                        "fails or crashes is a row with its status and reason (exit 0); every point "
+                                        "is validated before any walk (a bad one: exit 2, nothing written)");
+  c.study->add_option("--config", c.study.config_path, "YAML config file")->check(CLI::ExistingFile);
+  c.study->add_option("--grid", c.study_grids, "key=v1,v2,... (repeatable; grids multiply, the first varies slowest)");
+  c.study->add_option("--sample", c.study_samples, "key=normal:MEAN:SD or key=uniform:LO:HI (repeatable)");
+  c.study->add_option("--samples", c.study.samples, "Number of samples (needed with --sample)");
+  c.study->add_option("--seed", c.study.seed, "Seed of the samples")->capture_default_str();
+  c.study->add_option("--set", c.study.sets, "Override a config key for every point: key=value (repeatable)");
+  c.study->add_option("--backend", c.study_backend, "Where the walks run (local: this machine's cores)")
+      ->check(CLI::IsMember({"local"}))
+      ->capture_default_str();
+  c.study->add_option("--jobs", c.jobs, "Walks at once (default: the machine's cores)");
+  c.study->add_flag("--resume", c.study_resume, "Walk only points without a finished run directory of the same config");
+  c.study->add_flag("--dry-run", c.study_dry_run, "Validate and list the points; walk and write nothing");
+  c.study->add_flag("--no-figures", c.study_no_figures, "Leave DIR/figures/ out (no Python needed)");
+  c.study->add_option("--out", c.study.out_dir, "Study directory")->required();
+  c.study->footer(keys_help);
 }
 
 // Defines sweep, view, columns and compare.
@@ -410,6 +506,7 @@ int main(int argc, char** argv) {
   CommandLine c;
   addRunCommands(app, c, keys_help);
   addStudyCommands(app, c, keys_help);
+  addStudyCommand(app, c, keys_help);
 
   if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
@@ -422,6 +519,10 @@ int main(int argc, char** argv) {
     if (*c.view) return cmdView(c.view->remaining());
     if (*c.columns) return cmdColumns(c.columns_format);
     if (*c.compare) return cmdCompare(c.compare_run, c.compare_out, c.compare_reference, !c.compare_no_figures);
+    if (*c.study) {
+      return cmdStudy(c.study, c.study_grids, c.study_samples, c.jobs, c.study_resume, c.study_dry_run,
+                      !c.study_no_figures);
+    }
     return 0;
   });
 }

@@ -44,6 +44,24 @@ pid_t spawnWalk(const BatchJob& job, const std::string& log) {
   return pid;
 }
 
+// Shows `done` of `total` walks after `elapsed` s with an ETA on stderr: one line redrawn in place
+// on a terminal; otherwise a plain line at the first and last walk and at most every 10 s between
+// (`last_line`: when the last plain line was printed, s).
+void showProgress(size_t done, size_t total, double elapsed, double& last_line) {
+  const bool tty = ::isatty(STDERR_FILENO);
+  const double eta = elapsed / done * (total - done);
+  if (!tty) {
+    if (done != 1 && done != total && elapsed - last_line < 10.0) return;
+    last_line = elapsed;
+    std::fprintf(stderr, "  %zu/%zu walks, %.0f s elapsed, ETA %.0f s\n", done, total, elapsed, eta);
+    return;
+  }
+  const int width = 30, filled = static_cast<int>(width * done / total);
+  std::fprintf(stderr, "\r  [%s%s] %zu/%zu walks, %.0f s elapsed, ETA %.0f s ", std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), done, total, elapsed, eta);
+  if (done == total) std::fprintf(stderr, "\n");
+}
+
 }  // namespace
 
 std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const std::string& log_dir, bool progress) {
@@ -51,6 +69,7 @@ std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const
   std::vector<int> status(jobs.size(), -1);
   std::map<pid_t, size_t> running;
   size_t next = 0, done = 0;
+  double last_line = -1e9;
   const auto start = std::chrono::steady_clock::now();
   while (done < jobs.size()) {
     // Interrupted: start nothing new; the running walks got the signal too and clean up.
@@ -71,14 +90,10 @@ std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const
     ++done;
     if (progress) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double eta = elapsed / done * (jobs.size() - done);
-      const int width = 30, filled = static_cast<int>(width * done / jobs.size());
-      std::fprintf(stderr, "\r  [%s%s] %zu/%zu walks, %.0f s elapsed, ETA %.0f s ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), done, jobs.size(), elapsed, eta);
-      if (done == jobs.size()) std::fprintf(stderr, "\n");
+      showProgress(done, jobs.size(), elapsed, last_line);
     }
   }
-  if (progress && done < jobs.size()) std::fprintf(stderr, "\n");
+  if (progress && done < jobs.size() && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
   return status;
 }
 

@@ -22,7 +22,8 @@ struct BatchJob {
 // Runs the jobs, `parallel` at a time, each child's output going to `log_dir/<label>.log`.
 // Returns each job's exit status (0 finished, 1 fell or failed, 130 interrupted, −1 not started,
 // other: error). After SIGINT/SIGTERM no new walk starts and the running ones finish cleaning up.
-// `progress`: print a progress line with an ETA to stderr.
+// `progress`: show progress with an ETA on stderr (a bar redrawn in place on a terminal, plain
+// lines at most every 10 s otherwise).
 std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const std::string& log_dir, bool progress);
 
 // The summary.json of a run directory (throws std::runtime_error naming the file if unreadable).
