@@ -260,26 +260,10 @@ int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int 
   return status;
 }
 
-// Splits "key=v1,v2,..." into the key and its values.
-std::pair<std::string, std::vector<std::string>> parseVary(const std::string& vary) {
-  const size_t eq = vary.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw experiment::ConfigError("--vary: value '" + vary + "' has no '='; allowed: key=v1,v2,... e.g. ground.friction=0.2,0.5,1");
-  }
-  std::vector<std::string> values;
-  std::string rest = vary.substr(eq + 1), item;
-  std::stringstream ss(rest);
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) throw experiment::ConfigError("--vary " + vary.substr(0, eq) + ": empty value in '" + rest + "'");
-    values.push_back(item);
-  }
-  return {vary.substr(0, eq), values};
-}
-
 // `armswing sweep`: one key over a list of values.
 int cmdSweep(const std::string& config_path, const std::vector<std::string>& sets, const std::string& vary,
              const std::string& out_dir, int jobs) {
-  const auto [key, values] = parseVary(vary);
+  const auto [key, values] = experiment::parseGridAxis(vary, "--vary");
   const nlohmann::json table =
       experiment::sweep(config_path, sets, key, values, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
   std::printf("%s/sweep.csv, sweep.json\n", out_dir.c_str());
@@ -386,7 +370,7 @@ struct CommandLine {
   std::string columns_format = "markdown";
   std::string compare_run, compare_out, compare_reference;
   bool compare_no_figures = false;
-  experiment::StudyRequest study;
+  experiment::StudyRequest study_request;
   std::vector<std::string> study_grids, study_samples;
   std::string study_backend = "local";
   bool study_resume = false, study_dry_run = false, study_no_figures = false;
@@ -433,12 +417,12 @@ void addStudyCommand(CLI::App& app, CommandLine& c, const std::string& keys_help
                                         "and tabulate them: DIR/study.csv, study.json, figures/. A point that falls, "
                                         "fails or crashes is a row with its status and reason (exit 0); every point "
                                         "is validated before any walk (a bad one: exit 2, nothing written)");
-  c.study->add_option("--config", c.study.config_path, "YAML config file")->check(CLI::ExistingFile);
+  c.study->add_option("--config", c.study_request.config_path, "YAML config file")->check(CLI::ExistingFile);
   c.study->add_option("--grid", c.study_grids, "key=v1,v2,... (repeatable; grids multiply, the first varies slowest)");
   c.study->add_option("--sample", c.study_samples, "key=normal:MEAN:SD or key=uniform:LO:HI (repeatable)");
-  c.study->add_option("--samples", c.study.samples, "Number of samples (needed with --sample)");
-  c.study->add_option("--seed", c.study.seed, "Seed of the samples")->capture_default_str();
-  c.study->add_option("--set", c.study.sets, "Override a config key for every point: key=value (repeatable)");
+  c.study->add_option("--samples", c.study_request.samples, "Number of samples (needed with --sample)");
+  c.study->add_option("--seed", c.study_request.seed, "Seed of the samples")->capture_default_str();
+  c.study->add_option("--set", c.study_request.sets, "Override a config key for every point: key=value (repeatable)");
   c.study->add_option("--backend", c.study_backend, "Where the walks run (local: this machine's cores)")
       ->check(CLI::IsMember({"local"}))
       ->capture_default_str();
@@ -446,7 +430,7 @@ void addStudyCommand(CLI::App& app, CommandLine& c, const std::string& keys_help
   c.study->add_flag("--resume", c.study_resume, "Walk only points without a finished run directory of the same config");
   c.study->add_flag("--dry-run", c.study_dry_run, "Validate and list the points; walk and write nothing");
   c.study->add_flag("--no-figures", c.study_no_figures, "Leave DIR/figures/ out (no Python needed)");
-  c.study->add_option("--out", c.study.out_dir, "Study directory")->required();
+  c.study->add_option("--out", c.study_request.out_dir, "Study directory")->required();
   c.study->footer(keys_help);
 }
 
@@ -498,7 +482,7 @@ int main(int argc, char** argv) {
                "(Park 2008)"};
   app.require_subcommand(1);
   app.footer("Exit status: 0 done, 1 a walk did not finish, its plan is infeasible, a reproduce claim failed, or a "
-             "step failed (e.g. a file could not be written; a sweep point that falls is data: exit 0), " +
+             "step failed (e.g. a file could not be written; a sweep or study point that falls is data: exit 0), " +
              std::to_string(kExitBadInput) + " bad input (command line or config), " +
              std::to_string(kExitInternalError) + " internal error (a bug, not your input: please report it), " +
              std::to_string(kExitInterrupted) + " interrupted.");
@@ -520,7 +504,7 @@ int main(int argc, char** argv) {
     if (*c.columns) return cmdColumns(c.columns_format);
     if (*c.compare) return cmdCompare(c.compare_run, c.compare_out, c.compare_reference, !c.compare_no_figures);
     if (*c.study) {
-      return cmdStudy(c.study, c.study_grids, c.study_samples, c.jobs, c.study_resume, c.study_dry_run,
+      return cmdStudy(c.study_request, c.study_grids, c.study_samples, c.jobs, c.study_resume, c.study_dry_run,
                       !c.study_no_figures);
     }
     return 0;

@@ -7,6 +7,7 @@
 #include "experiment/batch.hpp"
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
+#include "experiment/study_points.hpp"
 #include "experiment/study_table.hpp"
 
 namespace armswing::experiment {
@@ -66,15 +67,6 @@ ordered_json claimsFor(const ordered_json& free, const ordered_json& zero) {
   return out;
 }
 
-// A directory name for `key=value` (path separators replaced).
-std::string pointName(const std::string& key, const std::string& value) {
-  std::string name = key + "=" + value;
-  for (char& ch : name) {
-    if (ch == '/' || ch == ' ') ch = '_';
-  }
-  return name;
-}
-
 }  // namespace
 
 nlohmann::json reproduce(const std::string& config_dir, const std::string& out_dir, int parallel, bool progress) {
@@ -119,7 +111,7 @@ nlohmann::json sweep(const std::string& config_path, const std::vector<std::stri
     point_sets.push_back(vary_key + "=" + value);
     // Every point is valid before any walk runs; messages name the varied value "--vary KEY".
     loadConfig(config_path, sets, {{point_sets.back(), "--vary " + vary_key}});
-    BatchJob job{pointName(vary_key, value), {}, (fs::path(out_dir) / pointName(vary_key, value)).string()};
+    BatchJob job{keyValueName(vary_key, value), {}, (fs::path(out_dir) / keyValueName(vary_key, value)).string()};
     if (!config_path.empty()) job.args = {"--config", config_path};
     for (const std::string& s : point_sets) job.args.insert(job.args.end(), {"--set", s});
     jobs.push_back(job);

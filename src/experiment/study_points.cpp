@@ -30,16 +30,15 @@ double standardNormal(std::mt19937_64& rng) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
-// A directory-safe rendering of key=value (path separators and spaces become '_').
-std::string idPart(const std::string& key, const std::string& value) {
-  std::string part = key + "=" + value;
-  for (char& ch : part) {
+}  // namespace
+
+std::string keyValueName(const std::string& key, const std::string& value) {
+  std::string name = key + "=" + value;
+  for (char& ch : name) {
     if (ch == '/' || ch == ' ') ch = '_';
   }
-  return part;
+  return name;
 }
-
-}  // namespace
 
 GridAxis parseGridAxis(const std::string& text, const std::string& option) {
   const size_t eq = text.find('=');
@@ -135,7 +134,7 @@ std::vector<StudyPoint> studyPoints(const std::vector<GridAxis>& grids, const st
   for (size_t i = 0; i < points.size(); ++i) {
     std::string index = std::to_string(i);
     points[i].id = std::string(width - index.size(), '0') + index;
-    for (const auto& [key, value] : points[i].values) points[i].id += "_" + idPart(key, value);
+    for (const auto& [key, value] : points[i].values) points[i].id += "_" + keyValueName(key, value);
   }
   return points;
 }

@@ -34,6 +34,9 @@ struct StudyPoint {
   std::vector<std::pair<std::string, std::string>> values;
 };
 
+// `key=value` as a directory name: path separators and spaces become '_'.
+std::string keyValueName(const std::string& key, const std::string& value);
+
 // Parses `key=v1,v2,...` given to `option` ("--grid", "--vary"); throws ConfigError naming the
 // option and the text when there is no key, no '=' or an empty value.
 GridAxis parseGridAxis(const std::string& text, const std::string& option);
