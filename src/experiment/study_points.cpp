@@ -134,7 +134,11 @@ std::vector<StudyPoint> studyPoints(const std::vector<GridAxis>& grids, const st
   for (size_t i = 0; i < points.size(); ++i) {
     std::string index = std::to_string(i);
     points[i].id = std::string(width - index.size(), '0') + index;
-    for (const auto& [key, value] : points[i].values) points[i].id += "_" + keyValueName(key, value);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "_" + a string here.
+    for (const auto& [key, value] : points[i].values) {
+      points[i].id += '_';
+      points[i].id += keyValueName(key, value);
+    }
   }
   return points;
 }
