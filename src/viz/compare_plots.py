@@ -17,14 +17,13 @@ Prints nothing on success; bad input prints one line naming it and exits with st
 """
 
 import argparse
-import csv
 import json
 import os
 import sys
 import textwrap
 
 from plots import EXIT_BAD_INPUT, LEFT, RIGHT, InputError, load_walk, make_outdir, np, plt  # noqa: E402
-from stride_plots import HUMAN_GAIT_CSV, STRIDE_PCT, steady_strides, stride_curves  # noqa: E402
+from stride_plots import HUMAN_GAIT_CSV, STRIDE_PCT, read_human_columns, steady_strides, stride_curves  # noqa: E402
 
 # The joints of arm_ranges: (compare.json id stem, summary.json key of the arm's extent, label).
 ARM_JOINTS = [
@@ -132,17 +131,12 @@ def fig_arm_ranges(compare, rows, summary):
 
 # The human's arm and hip flexion over a stride (mean, deg), or {} when the file is absent.
 def read_human_arm_hip(path=HUMAN_GAIT_CSV):
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = list(csv.DictReader(f))
-        pct = np.array([float(r["gait_cycle_pct"]) for r in rows])
-        out = {}
-        for name in ("arm_flex", "hip_flexion"):
-            mean = np.array([float(r[f"{name}_mean_deg"]) for r in rows])
-            out[name] = lambda shift, mean=mean: np.interp((STRIDE_PCT + shift) % 100.0, pct, mean, period=100.0)
-        return out
-    except (OSError, KeyError, ValueError, csv.Error):
+    table = read_human_columns(("arm_flex", "hip_flexion"), path)
+    if table is None:
         return {}
+    pct, columns = table
+    return {name: (lambda shift, mean=mean: np.interp((STRIDE_PCT + shift) % 100.0, pct, mean, period=100.0))
+            for name, (mean, _) in columns.items()}
 
 
 # One panel: an arm's shoulder flexion and the opposite hip's over the stride, model and human.

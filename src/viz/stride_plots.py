@@ -35,20 +35,27 @@ LEG_PANELS = [
 ]
 
 
-# The human curves: column -> (mean, sd) over STRIDE_PCT, or {} when the file is absent or unreadable.
-def read_human_gait(path=HUMAN_GAIT_CSV):
+# The human data set's gait-cycle axis (%) and, per column stem of `names`, its mean and SD (deg)
+# at those points; None when the file is absent or unreadable.
+def read_human_columns(names, path=HUMAN_GAIT_CSV):
     try:
         with open(path, newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
         pct = np.array([float(r["gait_cycle_pct"]) for r in rows])
-        out = {}
-        for name in ("knee_angle", "ankle_angle"):
-            mean = np.array([float(r[f"{name}_mean_deg"]) for r in rows])
-            sd = np.array([float(r[f"{name}_sd_deg"]) for r in rows])
-            out[name] = (np.interp(STRIDE_PCT, pct, mean), np.interp(STRIDE_PCT, pct, sd))
-        return out
+        return pct, {name: (np.array([float(r[f"{name}_mean_deg"]) for r in rows]),
+                            np.array([float(r[f"{name}_sd_deg"]) for r in rows])) for name in names}
     except (OSError, KeyError, ValueError, csv.Error):
+        return None
+
+
+# The human curves: column -> (mean, sd) over STRIDE_PCT, or {} when the file is absent or unreadable.
+def read_human_gait(path=HUMAN_GAIT_CSV):
+    table = read_human_columns(("knee_angle", "ankle_angle"), path)
+    if table is None:
         return {}
+    pct, columns = table
+    return {name: (np.interp(STRIDE_PCT, pct, mean), np.interp(STRIDE_PCT, pct, sd))
+            for name, (mean, sd) in columns.items()}
 
 
 # Row indices where the left foot touches down (contact_l: none → heel, flat or toe).
