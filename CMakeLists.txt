@@ -61,6 +61,8 @@ if(BUILD_TESTING)
   endforeach()
   # The config loader's fuzzer (clang++/libFuzzer, its own build in build/fuzz).
   add_subdirectory(tests/fuzz)
+  # A study through a real single-node Slurm cluster.
+  add_subdirectory(tests/slurm)
 endif()
 
 find_package(benchmark QUIET)

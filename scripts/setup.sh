@@ -10,7 +10,9 @@ packages=(build-essential cmake libmujoco-dev libeigen3-dev libyaml-cpp-dev libc
           # the report page's browser test
           chromium
           # the config loader's fuzz test (clang++ with libFuzzer and the sanitizer runtimes)
-          clang libclang-rt-dev)
+          clang libclang-rt-dev
+          # `armswing study --backend slurm` and its test's single-node cluster (controller, node daemon)
+          slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

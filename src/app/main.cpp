@@ -320,12 +320,19 @@ void drawStudyFigures(const fs::path& out) {
   }
 }
 
-// `armswing study`: grids × samples, every point validated first; --dry-run lists the points.
+// `armswing study`: grids × samples, every point validated first; --dry-run lists the points (and
+// on Slurm writes and prints the job-array script).
 int cmdStudy(experiment::StudyRequest request, const std::vector<std::string>& grids,
-             const std::vector<std::string>& samples, int jobs, bool resume, bool dry_run, bool figures) {
+             const std::vector<std::string>& samples, experiment::StudyBackend backend, bool resume, bool dry_run,
+             bool figures) {
   for (const std::string& g : grids) request.grids.push_back(experiment::parseGridAxis(g, "--grid"));
   for (const std::string& s : samples) request.sample_axes.push_back(experiment::parseSampleAxis(s));
   const std::vector<experiment::PreparedPoint> points = experiment::prepareStudy(request);
+  if (dry_run && backend.slurm) {
+    std::printf("%s", experiment::writeStudySlurmScript(request, points, backend, resume).c_str());
+    std::fprintf(stderr, "dry run: %s/slurm/array.sbatch and points.tsv written, nothing submitted\n", request.out_dir.c_str());
+    return 0;
+  }
   if (dry_run) {
     std::printf("%zu points (dry run: nothing walked, nothing written)\n", points.size());
     for (const experiment::PreparedPoint& p : points) {
@@ -336,7 +343,7 @@ int cmdStudy(experiment::StudyRequest request, const std::vector<std::string>& g
     return 0;
   }
   const experiment::StudyOutcome o =
-      experiment::runStudy(request, points, parallelJobs(jobs), resume, true);
+      experiment::runStudy(request, points, backend, resume, true);
   std::printf("%s/study.csv, study.json: %zu points (%d walked, %d kept from before)\n", request.out_dir.c_str(),
               points.size(), o.walked, o.reused);
   int not_finished = 0;
@@ -373,6 +380,7 @@ struct CommandLine {
   experiment::StudyRequest study_request;
   std::vector<std::string> study_grids, study_samples;
   std::string study_backend = "local";
+  experiment::StudyBackend study_run;
   bool study_resume = false, study_dry_run = false, study_no_figures = false;
   CLI::App *walk = nullptr, *model = nullptr, *reproduce = nullptr, *report = nullptr, *sweep = nullptr,
            *view = nullptr, *columns = nullptr, *compare = nullptr,
@@ -423,12 +431,22 @@ void addStudyCommand(CLI::App& app, CommandLine& c, const std::string& keys_help
   c.study->add_option("--samples", c.study_request.samples, "Number of samples (needed with --sample)");
   c.study->add_option("--seed", c.study_request.seed, "Seed of the samples")->capture_default_str();
   c.study->add_option("--set", c.study_request.sets, "Override a config key for every point: key=value (repeatable)");
-  c.study->add_option("--backend", c.study_backend, "Where the walks run (local: this machine's cores)")
-      ->check(CLI::IsMember({"local"}))
+  c.study->add_option("--backend", c.study_backend, "Where the walks run (local: this machine's cores; slurm: a job array)")
+      ->check(CLI::IsMember({"local", "slurm"}))
       ->capture_default_str();
-  c.study->add_option("--jobs", c.jobs, "Walks at once (default: the machine's cores)");
+  c.study->add_option("--jobs", c.jobs, "Walks at once (local default: the machine's cores; slurm: array tasks at once)")
+      ->check(CLI::NonNegativeNumber);
+  c.study->add_option("--timeout", c.study_run.timeout_s, "Wall-time limit of one walk, s (0: none); past it: timed out")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.study->add_option("--points-per-task", c.study_run.slurm_options.points_per_task,
+                      "slurm: points one array task walks in turn (default: as few as keep <= 1000 tasks)")
+      ->check(CLI::PositiveNumber);
+  c.study->add_option("--sbatch", c.study_run.slurm_options.sbatch_options,
+                      "slurm: an sbatch option for the script, e.g. --sbatch=--partition=short (repeatable)");
   c.study->add_flag("--resume", c.study_resume, "Walk only points without a finished run directory of the same config");
-  c.study->add_flag("--dry-run", c.study_dry_run, "Validate and list the points; walk and write nothing");
+  c.study->add_flag("--dry-run", c.study_dry_run,
+                    "Validate and list the points, walk nothing (slurm: write and print the script, submit nothing)");
   c.study->add_flag("--no-figures", c.study_no_figures, "Leave DIR/figures/ out (no Python needed)");
   c.study->add_option("--out", c.study_request.out_dir, "Study directory")->required();
   c.study->footer(keys_help);
@@ -504,7 +522,10 @@ int main(int argc, char** argv) {
     if (*c.columns) return cmdColumns(c.columns_format);
     if (*c.compare) return cmdCompare(c.compare_run, c.compare_out, c.compare_reference, !c.compare_no_figures);
     if (*c.study) {
-      return cmdStudy(c.study_request, c.study_grids, c.study_samples, c.jobs, c.study_resume, c.study_dry_run,
+      c.study_run.slurm = c.study_backend == "slurm";
+      c.study_run.parallel = parallelJobs(c.jobs);
+      c.study_run.slurm_options.max_running = c.jobs;
+      return cmdStudy(c.study_request, c.study_grids, c.study_samples, c.study_run, c.study_resume, c.study_dry_run,
                       !c.study_no_figures);
     }
     return 0;

@@ -3,7 +3,9 @@
 #include <cerrno>
 
 #include "experiment/interrupt.hpp"
+#include "experiment/walk_progress.hpp"
 
+#include <signal.h>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -23,6 +25,9 @@ namespace armswing::experiment {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Seconds a walk told to stop at its time-out gets to clean up before it is killed.
+constexpr double kKillGrace_s = 10.0;
 
 // Starts `armswing walk <args> --out <dir>` with output to `log`; returns the child's pid.
 pid_t spawnWalk(const BatchJob& job, const std::string& log) {
@@ -44,56 +49,65 @@ pid_t spawnWalk(const BatchJob& job, const std::string& log) {
   return pid;
 }
 
-// Shows `done` of `total` walks after `elapsed` s with an ETA on stderr: one line redrawn in place
-// on a terminal; otherwise a plain line at the first and last walk and at most every 10 s between
-// (`last_line`: when the last plain line was printed, s).
-void showProgress(size_t done, size_t total, double elapsed, double& last_line) {
-  const bool tty = ::isatty(STDERR_FILENO);
-  const double eta = elapsed / done * (total - done);
-  if (!tty) {
-    if (done != 1 && done != total && elapsed - last_line < 10.0) return;
-    last_line = elapsed;
-    std::fprintf(stderr, "  %zu/%zu walks, %.0f s elapsed, ETA %.0f s\n", done, total, elapsed, eta);
-    return;
+// Sends SIGTERM to each walk of `running` that has run longer than `timeout_s` (marking it timed
+// out), and SIGKILL to one still running kKillGrace_s after that.
+template <class RunningMap>
+void stopOverdueWalks(RunningMap& running, double timeout_s) {
+  const auto now = std::chrono::steady_clock::now();
+  for (auto& [pid, walk] : running) {
+    const double age = std::chrono::duration<double>(now - walk.started).count();
+    if (age > timeout_s && !walk.timed_out) {
+      walk.timed_out = true;
+      ::kill(pid, SIGTERM);
+    } else if (age > timeout_s + kKillGrace_s) {
+      ::kill(pid, SIGKILL);
+    }
   }
-  const int width = 30, filled = static_cast<int>(width * done / total);
-  std::fprintf(stderr, "\r  [%s%s] %zu/%zu walks, %.0f s elapsed, ETA %.0f s ", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total, elapsed, eta);
-  if (done == total) std::fprintf(stderr, "\n");
 }
 
 }  // namespace
 
-std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const std::string& log_dir, bool progress) {
+std::vector<int> runBatch(const std::vector<BatchJob>& jobs, int parallel, const std::string& log_dir, bool progress,
+                          double timeout_s) {
   fs::create_directories(log_dir);
   std::vector<int> status(jobs.size(), -1);
-  std::map<pid_t, size_t> running;
+  // The running walks: their job, when they started, and whether they were told to stop.
+  struct Running {
+    size_t job;
+    std::chrono::steady_clock::time_point started;
+    bool timed_out = false;
+  };
+  std::map<pid_t, Running> running;
   size_t next = 0, done = 0;
-  double last_line = -1e9;
-  const auto start = std::chrono::steady_clock::now();
+  WalkProgress bar(jobs.size());
   while (done < jobs.size()) {
     // Interrupted: start nothing new; the running walks got the signal too and clean up.
     if (interruptRequested()) next = jobs.size();
     if (running.empty() && next == jobs.size()) break;
     while (next < jobs.size() && static_cast<int>(running.size()) < std::max(1, parallel)) {
-      running[spawnWalk(jobs[next], (fs::path(log_dir) / (jobs[next].label + ".log")).string())] = next;
+      const pid_t pid = spawnWalk(jobs[next], (fs::path(log_dir) / (jobs[next].label + ".log")).string());
+      running[pid] = {next, std::chrono::steady_clock::now()};
       ++next;
     }
     int raw = 0;
-    const pid_t pid = ::waitpid(-1, &raw, 0);
+    const pid_t pid = ::waitpid(-1, &raw, timeout_s > 0 ? WNOHANG : 0);
     if (pid < 0 && errno == EINTR) continue;
     if (pid < 0) throw std::runtime_error("lost track of the walk processes");
+    if (pid == 0) {
+      stopOverdueWalks(running, timeout_s);
+      ::usleep(20000);
+      continue;
+    }
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    status[it->second] = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+    status[it->second.job] = it->second.timed_out ? kTimedOutStatus
+                             : WIFEXITED(raw)     ? WEXITSTATUS(raw)
+                                                  : 128 + WTERMSIG(raw);
     running.erase(it);
     ++done;
-    if (progress) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      showProgress(done, jobs.size(), elapsed, last_line);
-    }
+    if (progress) bar.show(done);
   }
-  if (progress && done < jobs.size() && ::isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  if (progress) bar.finish(done);
   return status;
 }
 

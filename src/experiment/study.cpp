@@ -9,6 +9,7 @@
 #include "experiment/batch.hpp"
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
+#include "experiment/slurm_array.hpp"
 #include "experiment/study_table.hpp"
 
 namespace armswing::experiment {
@@ -36,20 +37,22 @@ bool finishedRun(const fs::path& run_dir, const PreparedPoint& point) {
 std::string missingReason(const std::string& id, int exit_status) {
   if (exit_status < 0) return "not run: the study was interrupted before this point started";
   if (exit_status == 130) return "interrupted while walking";
+  if (exit_status == kTimedOutStatus) return "timed out: the walk ran past --timeout and was stopped (see logs/" + id + ".log)";
   return "the walk process exited with status " + std::to_string(exit_status) +
          " and wrote no summary.json (see logs/" + id + ".log)";
 }
 
 // The table row of one point: id, varied values, then its run directory's measures.
-ordered_json pointRow(const PreparedPoint& p, const fs::path& run_dir, int exit_status) {
+ordered_json pointRow(const PreparedPoint& p, const fs::path& run_dir, const WalkEnd& end) {
   ordered_json row;
   row["point"] = p.point.id;
   for (const auto& [key, value] : p.point.values) row[key] = value;
-  ordered_json m = runMetrics(run_dir.string(), exit_status);
+  ordered_json m = runMetrics(run_dir.string(), end.exit_status);
   if (!m.contains("reason")) {
     m.erase("exit_status");
-    m["status"] = exit_status < 0 ? "not_run" : "error";
-    m["reason"] = missingReason(p.point.id, exit_status);
+    const bool not_run = end.exit_status < 0 && (end.reason.empty() || end.reason.rfind("not run", 0) == 0);
+    m["status"] = not_run ? "not_run" : end.exit_status == kTimedOutStatus ? "timed_out" : "error";
+    m["reason"] = end.reason.empty() ? missingReason(p.point.id, end.exit_status) : end.reason;
   }
   row.update(m);
   if (fs::exists(run_dir / "summary.json")) row.update(armMetrics(readSummary(run_dir.string())));
@@ -106,38 +109,71 @@ std::vector<PreparedPoint> prepareStudy(const StudyRequest& request) {
   return out;
 }
 
-StudyOutcome runStudy(const StudyRequest& request, const std::vector<PreparedPoint>& points, int parallel, bool resume,
-                      bool progress) {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path out = request.out_dir;
-  checkOutDir(out);
-  fs::create_directories(out / "points");
-  StudyOutcome outcome;
+namespace {
+
+// The walks a study still has to do: every point, or with `resume` those without a finished run
+// directory. `job_of[i]`: point i's index in the result, −1 where its run directory is kept.
+std::vector<BatchJob> pendingWalks(const StudyRequest& request, const std::vector<PreparedPoint>& points, bool resume,
+                                   std::vector<int>& job_of) {
   std::vector<BatchJob> jobs;
-  std::vector<int> job_of(points.size(), -1);
+  job_of.assign(points.size(), -1);
   for (size_t i = 0; i < points.size(); ++i) {
-    const fs::path run_dir = out / "points" / points[i].point.id;
-    if (resume && finishedRun(run_dir, points[i])) {
-      ++outcome.reused;
-      continue;
-    }
+    const fs::path run_dir = fs::path(request.out_dir) / "points" / points[i].point.id;
+    if (resume && finishedRun(run_dir, points[i])) continue;
     BatchJob job{points[i].point.id, {}, run_dir.string()};
     if (!request.config_path.empty()) job.args = {"--config", request.config_path};
     for (const std::string& s : points[i].sets) job.args.insert(job.args.end(), {"--set", s});
     job_of[i] = static_cast<int>(jobs.size());
     jobs.push_back(job);
   }
-  if (progress) {
-    std::fprintf(stderr, "  study: %zu points, %d finished already, walking %zu\n", points.size(), outcome.reused,
-                 jobs.size());
+  return jobs;
+}
+
+// Walks `jobs` on the backend: how each ended.
+std::vector<WalkEnd> walkOn(const StudyBackend& backend, const std::vector<BatchJob>& jobs, const fs::path& out,
+                            bool progress) {
+  if (backend.slurm) return runSlurmArray(jobs, out.string(), backend.slurm_options, backend.timeout_s, progress);
+  std::vector<WalkEnd> ends;
+  for (int status : runBatch(jobs, backend.parallel, (out / "logs").string(), progress, backend.timeout_s)) {
+    ends.push_back({status, ""});
   }
-  const std::vector<int> status = runBatch(jobs, parallel, (out / "logs").string(), progress);
+  return ends;
+}
+
+}  // namespace
+
+std::string writeStudySlurmScript(const StudyRequest& request, const std::vector<PreparedPoint>& points,
+                                  const StudyBackend& backend, bool resume) {
+  checkOutDir(request.out_dir);
+  std::vector<int> job_of;
+  const std::vector<BatchJob> jobs = pendingWalks(request, points, resume, job_of);
+  checkSlurmArray(jobs, backend.slurm_options);
+  fs::create_directories(fs::path(request.out_dir) / "points");
+  return writeSlurmArray(jobs, request.out_dir, backend.slurm_options, backend.timeout_s).script;
+}
+
+StudyOutcome runStudy(const StudyRequest& request, const std::vector<PreparedPoint>& points,
+                      const StudyBackend& backend, bool resume, bool progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out = request.out_dir;
+  checkOutDir(out);
+  StudyOutcome outcome;
+  std::vector<int> job_of;
+  const std::vector<BatchJob> jobs = pendingWalks(request, points, resume, job_of);
+  if (backend.slurm) checkSlurmArray(jobs, backend.slurm_options);
+  fs::create_directories(out / "points");
+  outcome.reused = static_cast<int>(points.size() - jobs.size());
+  if (progress) {
+    std::fprintf(stderr, "  study: %zu point%s, %d finished already, walking %zu%s\n", points.size(),
+                 points.size() == 1 ? "" : "s", outcome.reused, jobs.size(), backend.slurm ? " on Slurm" : "");
+  }
+  const std::vector<WalkEnd> ends = walkOn(backend, jobs, out, progress);
   outcome.walked = static_cast<int>(jobs.size());
   outcome.rows = ordered_json::array();
   ordered_json timing = ordered_json::object();
   for (size_t i = 0; i < points.size(); ++i) {
     const fs::path run_dir = out / "points" / points[i].point.id;
-    outcome.rows.push_back(pointRow(points[i], run_dir, job_of[i] < 0 ? 0 : status[job_of[i]]));
+    outcome.rows.push_back(pointRow(points[i], run_dir, job_of[i] < 0 ? WalkEnd{0, ""} : ends[job_of[i]]));
     const bool summarised = fs::exists(run_dir / "summary.json");
     timing[points[i].point.id] = {{"walked_now", job_of[i] >= 0},
                                   {"walk_wall_time_s", summarised ? readSummary(run_dir.string())["wall_time"] : nullptr}};
@@ -147,7 +183,9 @@ StudyOutcome runStudy(const StudyRequest& request, const std::vector<PreparedPoi
   writeFileAtomically((out / "study.csv").string(), toCsv(outcome.rows));
   outcome.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const ordered_json t{{"wall_time_s", outcome.wall_time}, {"walked", outcome.walked}, {"reused", outcome.reused},
-                       {"jobs", parallel}, {"points", timing}};
+                       {"backend", backend.slurm ? "slurm" : "local"},
+                       {"jobs", backend.slurm ? backend.slurm_options.max_running : backend.parallel},
+                       {"timeout_s", backend.timeout_s}, {"points", timing}};
   writeFileAtomically((out / "study_timing.json").string(), t.dump(2) + "\n");
   if (interruptRequested()) throw Interrupted();
   return outcome;

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiment/slurm_script.hpp"
 #include "experiment/study_points.hpp"
 
 namespace armswing::experiment {
@@ -39,6 +40,18 @@ struct PreparedPoint {
   std::string config_yaml;
 };
 
+// Where and how a study's walks run.
+struct StudyBackend {
+  // False: child processes on this machine's cores; true: a Slurm job array (slurm_array.hpp).
+  bool slurm = false;
+  // Local backend: walks at once.
+  int parallel = 1;
+  // Wall-time limit of one walk, s (0: none); a walk past it is stopped and its row says so.
+  double timeout_s = 0.0;
+  // Slurm backend: how the array is cut and submitted.
+  SlurmOptions slurm_options;
+};
+
 // What a study did.
 struct StudyOutcome {
   // The table: one row per point (study.json's "points").
@@ -53,13 +66,20 @@ struct StudyOutcome {
 // ConfigError naming the point, the key, the value and what is allowed.
 std::vector<PreparedPoint> prepareStudy(const StudyRequest& request);
 
-// Walks the points `parallel` at a time (with `resume`, only those without a finished run
-// directory whose config.yaml equals the point's), then writes study.csv, study.json and
-// study_timing.json atomically. A point that falls, fails or whose walk crashes is a row with its
-// status and reason. Throws std::invalid_argument when out_dir holds something that is not a study
-// (before writing), std::runtime_error when an output cannot be written, Interrupted after
-// SIGINT/SIGTERM (the table then lists unwalked points as "not_run").
-StudyOutcome runStudy(const StudyRequest& request, const std::vector<PreparedPoint>& points, int parallel, bool resume,
-                      bool progress);
+// Walks the points on `backend` (with `resume`, only those without a finished run directory whose
+// config.yaml equals the point's), then writes study.csv, study.json and study_timing.json
+// atomically. A point that falls, fails, times out or whose walk crashes is a row with its status
+// and reason. Both backends write the same run directories, so the same table. Throws
+// std::invalid_argument when out_dir holds something that is not a study (before writing),
+// std::runtime_error when an output cannot be written or the Slurm submission fails, Interrupted
+// after SIGINT/SIGTERM (the table then lists unwalked points as "not_run").
+StudyOutcome runStudy(const StudyRequest& request, const std::vector<PreparedPoint>& points,
+                      const StudyBackend& backend, bool resume, bool progress);
+
+// --dry-run on the Slurm backend: writes DIR/slurm/array.sbatch and points.tsv for the points that
+// would be walked (with `resume`, those without a finished run directory) and returns the script.
+// Throws as runStudy does before it walks.
+std::string writeStudySlurmScript(const StudyRequest& request, const std::vector<PreparedPoint>& points,
+                                  const StudyBackend& backend, bool resume);
 
 }  // namespace armswing::experiment

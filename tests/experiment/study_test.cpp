@@ -1,9 +1,12 @@
 // `armswing study` end to end on the local backend: --dry-run lists the points and writes nothing,
 // the same seed draws the same samples, a bad point exits 2 with nothing written, --resume rewrites
 // a byte-identical table without walking again, and a point that falls or whose walk fails is a row
-// with its status and reason while the study exits 0.
+// with its status and reason while the study exits 0; a walk past --timeout is stopped and its row
+// says timed out; bad Slurm options exit 2 with nothing written; the Slurm --dry-run writes and
+// prints the job array (the cluster itself: tests/slurm).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -117,6 +120,44 @@ TEST(StudyCommand, FallsAndFailedWalksAreRowsWithTheirReasons) {
   const std::string csv = slurp(out / "study.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')).rfind("point,ground.friction,status,reason,", 0), 0u) << csv;
   fs::remove_all(out);
+}
+
+TEST(StudyCommand, AWalkPastTheTimeoutIsStoppedAndItsRowSaysSo) {
+  const fs::path out = tempDir("timeout");
+  const auto r = study("--grid gait.step_length=0.25 --set gait.steps=4 --timeout 0.3 --no-figures --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json points = jsonOf(out / "study.json")["points"];
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points[0]["status"], "timed_out") << points[0].dump();
+  EXPECT_NE(points[0]["reason"].get<std::string>().find("--timeout"), std::string::npos) << points[0].dump();
+  // The walk cleaned up: no run directory, no staging left behind.
+  EXPECT_FALSE(fs::exists(out / "points" / points[0]["point"].get<std::string>() / "summary.json"));
+  fs::remove_all(out);
+}
+
+TEST(StudyCommand, SlurmDryRunWritesAndPrintsTheJobArrayAndSubmitsNothing) {
+  const fs::path out = tempDir("slurmdry");
+  const auto r = study("--grid gait.step_length=0.25,0.3 --grid body.height=1.65,1.85 --backend slurm --dry-run "
+                       "--jobs 3 --points-per-task 3 --sbatch=--partition=short --timeout 60 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string script = slurp(out / "slurm" / "array.sbatch");
+  EXPECT_NE(r.output.find(script), std::string::npos) << r.output;
+  // Four points in tasks of three: two tasks, three of them at once.
+  EXPECT_NE(script.find("#SBATCH --array=0-1%3\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("#SBATCH --partition=short\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("timeout --kill-after=10 60"), std::string::npos) << script;
+  const std::string points = slurp(out / "slurm" / "points.tsv");
+  EXPECT_EQ(std::count(points.begin(), points.end(), '\n'), 4) << points;
+  EXPECT_FALSE(fs::exists(out / "study.csv"));
+  fs::remove_all(out);
+}
+
+TEST(StudyCommand, ABadSbatchOptionExits2AndWritesNothing) {
+  const fs::path out = tempDir("slurmbad");
+  const auto r = study("--grid gait.step_length=0.25 --backend slurm --sbatch=partition=short --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--sbatch 'partition=short'"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
