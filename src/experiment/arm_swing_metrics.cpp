@@ -103,6 +103,8 @@ void ArmSwingAccumulator::add(const TickRecord& r) {
     hip_l_.push_back(r.hip_flex[0] * kRadToDeg);
     hip_r_.push_back(r.hip_flex[1] * kRadToDeg);
     sample_step_.push_back(r.step_index);
+    if (sample_time_.empty()) com_x_first_ = r.p_W_com.x();
+    com_x_last_ = r.p_W_com.x();
     sample_time_.push_back(r.time);
     momentum_.add(r.h_z);
     for (int k = 0; k < kBodyAngleCount; ++k) {
@@ -139,6 +141,7 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
     m.angle_min.fill(nan), m.angle_max.fill(nan), m.angle_range.fill(nan);
     m.shoulder_stride_amp.fill(nan), m.shoulder_step_amp.fill(nan);
     m.stride_frequency_Hz = nan;
+    m.speed = m.cadence = nan;
     m.free_moment_peak.fill(nan);
     m.momentum = AngularMomentumTally().result();  // every figure NaN
   }
@@ -154,6 +157,12 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
 
 void ArmSwingAccumulator::fillSteadyState(ArmSwingMetrics& m) const {
   const double nan = std::nan("");
+  // Speed between the first and last sample; cadence: the steady steps over their duration (the
+  // samples' span plus one sample interval).
+  const size_t n = sample_time_.size();
+  const double span = n > 1 ? sample_time_.back() - sample_time_.front() : 0.0;
+  m.speed = span > 0 ? (com_x_last_ - com_x_first_) / span : nan;
+  m.cadence = span > 0 ? 60.0 * (last_step_ - first_step_ + 1) / (span * n / (n - 1)) : nan;
   for (int k = 0; k < kBodyAngleCount; ++k) {
     const bool sampled = angle_min_[k] <= angle_max_[k];
     m.angle_min[k] = sampled ? angle_min_[k] : nan;

@@ -23,6 +23,9 @@ struct ArmSwingMetrics {
   std::string steady_invalid_reason;
   // Samples (10 ms) in the steady state.
   int samples = 0;
+  // Mean forward speed of the COM over the steady state (its x travel over the time between the
+  // first and last sample), m/s; cadence, steady-state steps per minute.
+  double speed = 0.0, cadence = 0.0;
   // Shoulder flexion range (max − min over the whole steady state), deg, [left, right]; the
   // paper's claims use this one.
   double shoulder_range_l = 0.0, shoulder_range_r = 0.0;
@@ -94,6 +97,8 @@ class ArmSwingAccumulator {
   std::vector<double> shoulder_l_, shoulder_r_, hip_l_, hip_r_;
   // Time of each sample, s.
   std::vector<double> sample_time_;
+  // COM x of the first and the latest sample, W, m.
+  double com_x_first_ = 0.0, com_x_last_ = 0.0;
   // Step index of each sample.
   std::vector<int> sample_step_;
   // True once a tick after the steady state's last step was seen.

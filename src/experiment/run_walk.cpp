@@ -279,6 +279,8 @@ std::string toJson(const RunSummary& s) {
       {"valid", a.steady_valid},
       {"reason", a.steady_invalid_reason},
       {"samples", a.samples},
+      {"speed_m_s", measure(a.speed)},
+      {"cadence_steps_per_min", measure(a.cadence)},
       {"shoulder_flex_range_deg", {{"left", measure(a.shoulder_range_l)}, {"right", measure(a.shoulder_range_r)}}},
       {"shoulder_flex_range_per_stride_deg",
        {{"left", measure(a.shoulder_stride_range_l)}, {"right", measure(a.shoulder_stride_range_r)},

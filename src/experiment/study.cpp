@@ -55,7 +55,11 @@ ordered_json pointRow(const PreparedPoint& p, const fs::path& run_dir, const Wal
     m["reason"] = end.reason.empty() ? missingReason(p.point.id, end.exit_status) : end.reason;
   }
   row.update(m);
-  if (fs::exists(run_dir / "summary.json")) row.update(armMetrics(readSummary(run_dir.string())));
+  if (fs::exists(run_dir / "summary.json")) {
+    const nlohmann::json summary = readSummary(run_dir.string());
+    row.update(gaitMetrics(summary));
+    row.update(armMetrics(summary));
+  }
   return row;
 }
 

@@ -66,6 +66,16 @@ ordered_json runMetrics(const std::string& run_dir, int exit_status) {
   return row;
 }
 
+ordered_json gaitMetrics(const nlohmann::json& summary) {
+  ordered_json row = ordered_json::object();
+  if (!summary.contains("steady_state")) return row;
+  const nlohmann::json& ss = summary["steady_state"];
+  for (const char* key : {"speed_m_s", "cadence_steps_per_min"}) {
+    if (ss.contains(key)) row[key] = ss[key];
+  }
+  return row;
+}
+
 ordered_json armMetrics(const nlohmann::json& summary) {
   ordered_json row = ordered_json::object();
   if (!summary.contains("steady_state")) return row;

@@ -12,6 +12,7 @@
 
 #include "experiment/config.hpp"
 #include "experiment/run_walk.hpp"
+#include "gait/speed_relation.hpp"
 
 namespace armswing::experiment {
 namespace {
@@ -55,6 +56,11 @@ TEST(HumanGait, WalksTwentyStepsHeelToToeAtTheAskedSpeed) {
   }
   const double speed = (num("com_x", last) - num("com_x", first)) / (num("time", last) - num("time", first));
   EXPECT_NEAR(speed, config.gait.speed, 0.05 * config.gait.speed);
+  // The summary's steady-state speed and cadence (steps 3 to 18): the same speed, and two steps per
+  // stride of the speed relation's stride time.
+  EXPECT_NEAR(s.arm_swing.speed, speed, 0.02 * speed);
+  const double stride_time = gait::strideTimeForSpeed(config.gait.speed, config.body.height_m);
+  EXPECT_NEAR(s.arm_swing.cadence, 120.0 / stride_time, 0.02 * 120.0 / stride_time);
   for (const char* side : {"l", "r"}) {
     SCOPED_TRACE(side);
     const std::vector<std::string>& contact = c[std::string("contact_") + side];

@@ -1,0 +1,48 @@
+#include "experiment/steady_state_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace armswing::experiment {
+
+namespace {
+
+// `value` printed with `format`, or "n/a" when it is not finite.
+std::string figure(double value, const char* format) {
+  char text[32] = "n/a";
+  if (std::isfinite(value)) std::snprintf(text, sizeof text, format, value);
+  return text;
+}
+
+// One line of the ranges' table: three columns.
+std::string tableRow(const char* name, const std::string& left, const std::string& right) {
+  char line[96];
+  std::snprintf(line, sizeof line, "    %-22s %8s %8s\n", name, left.c_str(), right.c_str());
+  return line;
+}
+
+// One line of the ranges: name, left and right range, deg.
+std::string rangeRow(const char* name, double left, double right) {
+  return tableRow(name, figure(left, "%.1f"), figure(right, "%.1f"));
+}
+
+}  // namespace
+
+std::string steadyStateTable(const ArmSwingMetrics& a, int steps) {
+  if (!a.steady_valid) return "  steady state: none (" + a.steady_invalid_reason + ")\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "  steady state (steps 3-%d): speed %s m/s, cadence %s steps/min\n", steps - 2,
+                figure(a.speed, "%.3f").c_str(), figure(a.cadence, "%.1f").c_str());
+  std::string out = line;
+  out += tableRow("range, deg", "left", "right");
+  out += rangeRow("shoulder flexion", a.shoulder_range_l, a.shoulder_range_r);
+  out += rangeRow("shoulder abduction", a.angle_range[kShoulderAbdL], a.angle_range[kShoulderAbdR]);
+  out += rangeRow("shoulder rotation", a.angle_range[kShoulderRotL], a.angle_range[kShoulderRotR]);
+  out += rangeRow("elbow flexion", a.angle_range[kElbowFlexL], a.angle_range[kElbowFlexR]);
+  std::snprintf(line, sizeof line, "    corr(L, R) of shoulder flexion %s; stance |m_z| in single support: RMS %s N·m, peak %s N·m\n",
+                figure(a.corr_shoulders, "%.2f").c_str(), figure(a.moment_z_rms, "%.2f").c_str(),
+                figure(a.moment_z_peak, "%.2f").c_str());
+  return out + line;
+}
+
+}  // namespace armswing::experiment
