@@ -18,6 +18,7 @@
 #include "experiment/config.hpp"
 #include "experiment/human_compare.hpp"
 #include "experiment/interrupt.hpp"
+#include "experiment/joint_reference.hpp"
 #include "experiment/log_columns.hpp"
 #include "experiment/run_walk.hpp"
 #include "experiment/staged_dir.hpp"
@@ -213,6 +214,15 @@ int cmdColumns(const std::string& format) {
   return 0;
 }
 
+// `armswing reference TOPIC`: a generated reference table of docs/ (config keys, timeseries
+// columns, joints) in markdown.
+int cmdReference(const std::string& topic) {
+  if (topic == "config") std::fputs(experiment::configKeysMarkdown().c_str(), stdout);
+  if (topic == "columns") std::fputs(experiment::logColumnsMarkdown().c_str(), stdout);
+  if (topic == "joints") std::fputs(experiment::jointReferenceMarkdown().c_str(), stdout);
+  return 0;
+}
+
 // Number of walks to run at once: the machine's cores unless --jobs says otherwise.
 int parallelJobs(int requested) {
   const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
@@ -376,7 +386,7 @@ struct CommandLine {
   std::string report_dir;
   bool report_no_video = false;
   std::string sweep_out = "runs/sweep", vary;
-  std::string columns_format = "markdown";
+  std::string columns_format = "markdown", reference_topic;
   std::string compare_run, compare_out, compare_reference;
   bool compare_no_figures = false;
   experiment::StudyRequest study_request;
@@ -385,7 +395,7 @@ struct CommandLine {
   experiment::StudyBackend study_run;
   bool study_resume = false, study_dry_run = false, study_no_figures = false;
   CLI::App *walk = nullptr, *model = nullptr, *reproduce = nullptr, *report = nullptr, *sweep = nullptr,
-           *view = nullptr, *columns = nullptr, *compare = nullptr,
+           *view = nullptr, *columns = nullptr, *compare = nullptr, *reference = nullptr,
            *study = nullptr;
 };
 
@@ -481,6 +491,13 @@ void addStudyCommands(CLI::App& app, CommandLine& c, const std::string& keys_hel
       ->check(CLI::IsMember({"markdown", "names"}))
       ->capture_default_str();
 
+  c.reference = app.add_subcommand("reference", "Print a generated reference table in markdown: config (every "
+                                                "key: type, default, allowed, meaning), columns (timeseries.csv), "
+                                                "joints (qpos.csv's joints: axis, range, torque, sign); docs/ holds them");
+  c.reference->add_option("TOPIC", c.reference_topic, "config, columns or joints")
+      ->required()
+      ->check(CLI::IsMember({"config", "columns", "joints"}));
+
   c.compare = app.add_subcommand("compare", "Set a walk beside people: each measure of the human reference (value, "
                                             "source, band) next to the run's, inside or outside; writes compare.json, "
                                             "compare.md, arm_ranges.png and arm_vs_hip.png. Exits 0 when the "
@@ -522,6 +539,7 @@ int main(int argc, char** argv) {
     if (*c.sweep) return cmdSweep(c.config_path, c.sets, c.vary, c.sweep_out, c.jobs);
     if (*c.view) return cmdView(c.view->remaining());
     if (*c.columns) return cmdColumns(c.columns_format);
+    if (*c.reference) return cmdReference(c.reference_topic);
     if (*c.compare) return cmdCompare(c.compare_run, c.compare_out, c.compare_reference, !c.compare_no_figures);
     if (*c.study) {
       c.study_run.slurm = c.study_backend == "slurm";

@@ -182,6 +182,9 @@ std::string toYaml(const Config& config);
 // One line per key: name, type, default, allowed range, unit and meaning (for --help).
 std::string configKeysHelp();
 
+// The same as a markdown table (key, type, default, allowed, meaning): docs/config.md's reference.
+std::string configKeysMarkdown();
+
 // All key names, dotted ("gait.steps"), in registry order.
 std::vector<std::string> configKeyNames();
 

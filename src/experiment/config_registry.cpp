@@ -331,27 +331,51 @@ bool isGroup(std::string_view name) {
 
 using namespace config_registry;
 
+namespace {
+
+// One key as the reference tables show it.
+struct KeyRow {
+  std::string name, kind, def, range, meaning;
+};
+
+// Every key's row, in registry order (defaults of a default Config).
+std::vector<KeyRow> keyRows() {
+  const Config defaults;
+  std::vector<KeyRow> rows;
+  for (const Key& k : registry()) {
+    rows.push_back({k.name, kindName(k.access.kind), formatValue(k.access.get(defaults)), helpRangeText(k), k.meaning});
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string configKeysMarkdown() {
+  std::string out = "| key | type | default | allowed | meaning |\n|---|---|---|---|---|\n";
+  for (const KeyRow& r : keyRows()) {
+    std::string range = r.range;
+    for (size_t at = 0; (at = range.find('|', at)) != std::string::npos; at += 2) range.replace(at, 1, "\\|");
+    out += "| `" + r.name + "` | " + r.kind + " | `" + r.def + "` | " + range + " | " + r.meaning + " |\n";
+  }
+  return out;
+}
+
 std::string configKeysHelp() {
   // Widest range column; a longer range (a long list of choices) shifts only its own meaning.
   constexpr std::size_t kMaxRangeWidth = 23;
-  struct Row {
-    std::string name, kind, def, range, meaning;
-  };
-  const Config defaults;
-  std::vector<Row> rows;
+  std::vector<KeyRow> rows = keyRows();
   std::size_t w_name = 0, w_def = 0, w_range = 0;
-  for (const Key& k : registry()) {
-    rows.push_back({k.name, kindName(k.access.kind),
-                    "default " + formatValue(k.access.get(defaults)), helpRangeText(k), k.meaning});
-    w_name = std::max(w_name, rows.back().name.size());
-    w_def = std::max(w_def, rows.back().def.size());
-    w_range = std::min(kMaxRangeWidth, std::max(w_range, rows.back().range.size()));
+  for (KeyRow& row : rows) {
+    row.def = "default " + row.def;
+    w_name = std::max(w_name, row.name.size());
+    w_def = std::max(w_def, row.def.size());
+    w_range = std::min(kMaxRangeWidth, std::max(w_range, row.range.size()));
   }
   const auto pad = [](const std::string& s, std::size_t w) {
     return s + std::string(w - std::min(w, s.size()), ' ');
   };
   std::string out;
-  for (const Row& r : rows)
+  for (const KeyRow& r : rows)
     out += "  " + pad(r.name, w_name) + "  " + pad(r.kind, 6) + "  " + pad(r.def, w_def) + "  " +
            pad(r.range, w_range) + "  " + r.meaning + "\n";
   return out;

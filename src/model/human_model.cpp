@@ -181,19 +181,28 @@ std::vector<JointSpec> jointSpecs(double torque_scale) {
   struct Base {
     const char* name;
     double lo_deg, hi_deg, torque, nominal;
+    const char* positive;
   };
-  const Base leg[] = {{"hip_flex", -30, 120, 250, 0}, {"hip_add", -45, 30, 200, 0},
-                      {"hip_rot", -45, 45, 100, 0},   {"knee", -5, 150, 250, 0},
-                      {"ankle_flex", -50, 40, 200, 0}, {"ankle_inv", -25, 35, 100, 0}};
-  const Base spine[] = {{"lumbar_flex", -30, 60, 250, 0}, {"lumbar_bend", -30, 30, 250, 0},
-                        {"lumbar_rot", -40, 40, 150, 0},  {"neck_flex", -60, 70, 50, 0},
-                        {"neck_bend", -45, 45, 50, 0},    {"neck_rot", -80, 80, 50, 0}};
-  const Base arm[] = {{"shoulder_flex", -60, 180, 100, 0}, {"shoulder_add", -150, 30, 100, 0},
-                      {"shoulder_rot", -90, 90, 60, 0},    {"elbow", 0, 150, 60, 0.35}};
+  const Base leg[] = {{"hip_flex", -30, 120, 250, 0, "flexion: the thigh swings forward"},
+                      {"hip_add", -45, 30, 200, 0, "adduction: the thigh moves toward the midline"},
+                      {"hip_rot", -45, 45, 100, 0, "internal rotation of the thigh"},
+                      {"knee", -5, 150, 250, 0, "flexion: the shank swings back"},
+                      {"ankle_flex", -50, 40, 200, 0, "dorsiflexion: the toes go up"},
+                      {"ankle_inv", -25, 35, 100, 0, "inversion: the sole turns toward the midline"}};
+  const Base spine[] = {{"lumbar_flex", -30, 60, 250, 0, "the torso bends forward"},
+                        {"lumbar_bend", -30, 30, 250, 0, "the torso leans to the left"},
+                        {"lumbar_rot", -40, 40, 150, 0, "the torso turns to the left"},
+                        {"neck_flex", -60, 70, 50, 0, "the head bends forward"},
+                        {"neck_bend", -45, 45, 50, 0, "the head leans to the left"},
+                        {"neck_rot", -80, 80, 50, 0, "the head turns to the left"}};
+  const Base arm[] = {{"shoulder_flex", -60, 180, 100, 0, "flexion: the arm swings forward"},
+                      {"shoulder_add", -150, 30, 100, 0, "adduction: the arm moves toward the side (abduction is −)"},
+                      {"shoulder_rot", -90, 90, 60, 0, "internal rotation of the upper arm"},
+                      {"elbow", 0, 150, 60, 0.35, "flexion: the forearm swings forward and up"}};
   std::vector<JointSpec> out;
   const auto add = [&](const Base& b, const std::string& suffix) {
     out.push_back(JointSpec{std::string(b.name) + suffix, deg(b.lo_deg), deg(b.hi_deg),
-                            b.torque * torque_scale, b.nominal});
+                            b.torque * torque_scale, b.nominal, b.positive});
   };
   for (const char* side : {"_l", "_r"})
     for (const auto& b : leg) add(b, side);

@@ -32,6 +32,8 @@ struct JointSpec {
   double torque_limit_Nm;
   // Nominal (quiet standing) angle used by the posture level, rad.
   double nominal_rad;
+  // What a positive angle means anatomically, e.g. "flexion: the thigh swings forward".
+  const char* positive;
 };
 
 // Names of the frames the controller uses. All are MJCF body or site names.

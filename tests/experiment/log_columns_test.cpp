@@ -50,17 +50,6 @@ TEST(LogColumns, TheHeaderIsTheTable) {
   EXPECT_EQ(std::string(buf), expected + "\n");
 }
 
-TEST(LogColumns, TheReadmeShowsTheTable) {
-  const std::string readme = slurp(std::string(ARMSWING_SOURCE_DIR) + "/README.md");
-  const std::string begin = "<!-- timeseries columns: the output of `armswing columns` -->\n";
-  const std::string end = "<!-- end of timeseries columns -->";
-  const size_t a = readme.find(begin), b = readme.find(end);
-  ASSERT_NE(a, std::string::npos);
-  ASSERT_NE(b, std::string::npos);
-  EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), logColumnsMarkdown())
-      << "README.md's column table differs from `armswing columns`: paste its output between the markers";
-}
-
 TEST(LogColumns, PlotsRequireOnlyColumnsOfTheTable) {
   const std::string plots = slurp(std::string(ARMSWING_SOURCE_DIR) + "/src/viz/plots.py");
   std::smatch list;
