@@ -146,6 +146,12 @@ const std::array kColumns = {
               "sum over the bodies of the absolute value of each one's angular momentum about that vertical (before they cancel)",
               6,
               [](R r) { return r.h_z.h_z_abs_segments; }},
+    LogColumn{"stride", "–", "stride index: steps 2k − 1 and 2k form stride k (0 before the first step)", 0,
+              [](R r) { return double((r.step_index + 1) / 2); }},
+    LogColumn{"force_x_l", "N", "left foot's horizontal ground force, measured, W x", 3, [](R r) { return r.wrench_meas[0].f_W.x(); }},
+    LogColumn{"force_y_l", "N", "left foot's horizontal ground force, measured, W y", 3, [](R r) { return r.wrench_meas[0].f_W.y(); }},
+    LogColumn{"force_x_r", "N", "right foot's horizontal ground force, measured, W x", 3, [](R r) { return r.wrench_meas[1].f_W.x(); }},
+    LogColumn{"force_y_r", "N", "right foot's horizontal ground force, measured, W y", 3, [](R r) { return r.wrench_meas[1].f_W.y(); }},
 };
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "experiment/interrupt.hpp"
 #include "experiment/log_columns.hpp"
+#include "experiment/gait_events.hpp"
 #include "experiment/staged_dir.hpp"
 #include "experiment/walk_session.hpp"
 
@@ -117,32 +118,45 @@ std::FILE* openLog(const fs::path& staging, const char* name, const std::string&
   return f;
 }
 
-// Walks the session to its end, writing timeseries.csv and qpos.csv into `staging` and the
-// measures into `s` (all but the plan's, which the caller sets, and the wall time).
+// The headers of qpos.csv (the root's 7 coordinates, then every joint by name) and of
+// torques.csv (every actuator by name).
+void writeReplayHeaders(const mjModel* m, std::FILE* qcsv, std::FILE* tcsv) {
+  std::fputs("time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz", qcsv);
+  for (int j = 1; j < m->njnt; ++j) std::fprintf(qcsv, ",%s", mj_id2name(m, mjOBJ_JOINT, j));
+  std::fputs("\n", qcsv);
+  std::fputs("time", tcsv);
+  for (int a = 0; a < m->nu; ++a) std::fprintf(tcsv, ",%s", mj_id2name(m, mjOBJ_ACTUATOR, a));
+  std::fputs("\n", tcsv);
+}
+
+// Walks the session to its end, writing timeseries.csv, qpos.csv, torques.csv and events.csv
+// into `staging` and the measures into `s` (all but the plan's, which the caller sets, and the
+// wall time).
 void walk(WalkSession& session, const fs::path& staging, const std::string& out_dir, bool progress, long log_every,
           ArmSwingAccumulator& arm_swing, RunSummary& s) {
   std::FILE* csv = openLog(staging, "timeseries.csv", out_dir);
   writeLogHeader(csv);
-  // qpos.csv: the full configuration at the same instants, for replay and rendering.
-  std::FILE* qcsv = nullptr;
+  // qpos.csv: the full configuration at the same instants, for replay and rendering; torques.csv:
+  // every actuator's torque at those instants.
+  std::FILE *qcsv = nullptr, *tcsv = nullptr;
   try {
     qcsv = openLog(staging, "qpos.csv", out_dir);
+    tcsv = openLog(staging, "torques.csv", out_dir);
   } catch (...) {
     std::fclose(csv);
+    if (qcsv) std::fclose(qcsv);
     throw;
   }
   const mjModel* m = session.world().model();
-  std::fputs("time,root_x,root_y,root_z,root_qw,root_qx,root_qy,root_qz", qcsv);
-  for (int j = 1; j < m->njnt; ++j) std::fprintf(qcsv, ",%s", mj_id2name(m, mjOBJ_JOINT, j));
-  std::fputs("\n", qcsv);
-
+  writeReplayHeaders(m, qcsv, tcsv);
+  GaitEventDetector events(kStanceForceMin_N);
   TickTally tally(m->nu);
   ProgressBar bar(session.endTime());
   long ticks = 0;
   SessionStatus st = SessionStatus::Running;
   while (st == SessionStatus::Running) {
     if (interruptRequested()) {
-      std::fclose(csv), std::fclose(qcsv);
+      std::fclose(csv), std::fclose(qcsv), std::fclose(tcsv);
       throw Interrupted();
     }
     st = session.tick();
@@ -150,20 +164,26 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
     const TickRecord& r = session.record();
     tally.add(r, s);
     arm_swing.add(r);
+    events.add(r.time, r.step_index, {r.wrench_meas[0].f_W.z(), r.wrench_meas[1].f_W.z()});
     if (ticks % log_every == 0) {
       writeLogRow(csv, r);
       const mjtNum* q = session.robot().data()->qpos;
       std::fprintf(qcsv, "%.4f", r.time);
       for (int i = 0; i < m->nq; ++i) std::fprintf(qcsv, ",%.7f", q[i]);
       std::fputs("\n", qcsv);
+      std::fprintf(tcsv, "%.4f", r.time);
+      for (int i = 0; i < r.control->tau.size(); ++i) std::fprintf(tcsv, ",%.3f", r.control->tau[i]);
+      std::fputs("\n", tcsv);
     }
     ++ticks;
     if (progress) bar.show(r.time);
   }
   if (progress) std::fprintf(stderr, "\n");
-  const bool csv_ok = std::fclose(csv) == 0, qcsv_ok = std::fclose(qcsv) == 0;
+  const bool csv_ok = std::fclose(csv) == 0, qcsv_ok = std::fclose(qcsv) == 0, tcsv_ok = std::fclose(tcsv) == 0;
   if (!csv_ok) throw writeError("timeseries.csv", out_dir);
   if (!qcsv_ok) throw writeError("qpos.csv", out_dir);
+  if (!tcsv_ok) throw writeError("torques.csv", out_dir);
+  if (!writeGaitEvents((staging / "events.csv").string(), events.events())) throw writeError("events.csv", out_dir);
 
   s.status = st == SessionStatus::Finished ? "finished" : st == SessionStatus::Fell ? "fell" : "failed";
   s.reason = session.reason();

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
@@ -92,6 +93,33 @@ TEST(HumanGait, WalksTwentyStepsHeelToToeAtTheAskedSpeed) {
     }
     EXPECT_GE(stances, 6);
   }
+  // events.csv: per foot, heel strikes and toe-offs alternate, and each heel strike is within
+  // 30 ms of the planned contact's start (contact none → heel).
+  auto e = readColumns(out / "events.csv");
+  ASSERT_GE(e["time"].size(), 36u);
+  for (const char* side : {"left", "right"}) {
+    SCOPED_TRACE(side);
+    const std::vector<std::string>& contact = c[std::string("contact_") + side[0]];
+    std::string last;
+    int strikes = 0;
+    for (size_t k = 0; k < e["time"].size(); ++k) {
+      if (e["foot"][k] != side) continue;
+      EXPECT_NE(e["event"][k], last) << "two " << last << " in a row at t = " << e["time"][k];
+      last = e["event"][k];
+      if (last != "heel_strike") continue;
+      ++strikes;
+      double nearest = 1e9;
+      for (size_t i = 1; i < n; ++i)
+        if (contact[i - 1] == "none" && contact[i] != "none")
+          nearest = std::min(nearest, std::abs(num("time", i) - std::stod(e["time"][k])));
+      EXPECT_LE(nearest, 0.03) << "heel strike at t = " << e["time"][k];
+    }
+    EXPECT_GE(strikes, 9);
+  }
+  // torques.csv: one row per timeseries row, time and the 26 actuators.
+  auto tq = readColumns(out / "torques.csv");
+  EXPECT_EQ(tq.size(), 27u);
+  EXPECT_EQ(tq["time"], c["time"]);
   fs::remove_all(out);
 }
 
