@@ -1,4 +1,4 @@
-// The one column table of timeseries.csv: the header a walk writes, the README's column table and
+// The one column table of timeseries.csv: the header a walk writes and
 // the columns plots.py requires all come from (or are checked against) it.
 #include <gtest/gtest.h>
 
