@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   std::string run_dir, free_dir, zero_dir, out;
   int width = 1280, height = 720, pair_width = 1280, pair_height = 1280, video_width = 1280, video_height = 720;
   double fps = 30.0, speed = 1.0;
+  viz::RenderQuality video_quality = viz::kVideoQuality;
 
   CLI::App* snap = app.add_subcommand("snapshots", "Three poses (start, middle, end) of the first steady-state left "
                                                    "stance, side by side, as a PNG");
@@ -63,6 +64,12 @@ int main(int argc, char** argv) {
   video->add_option("--speed", speed, "Simulated seconds per video second")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
+  video->add_option("--multisamples", video_quality.multisamples, "Anti-aliasing samples per pixel (0: none; 4: the snapshots')")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 16));
+  video->add_option("--shadow-size", video_quality.shadow_size, "Shadow map size, pixels (the snapshots': 4096)")
+      ->capture_default_str()
+      ->check(CLI::Range(64, 16384));
 
   if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
@@ -79,7 +86,8 @@ int main(int argc, char** argv) {
                   pair_height, s[0].step, s[1].step, secondsSince(start));
     } else if (*video) {
       const std::string path = out.empty() ? inRunDir(run_dir, "video.mp4") : out;
-      const viz::VideoOptions options{video_width, video_height, fps, speed, static_cast<bool>(::isatty(STDERR_FILENO))};
+      const viz::VideoOptions options{video_width, video_height, fps, speed, static_cast<bool>(::isatty(STDERR_FILENO)),
+                                      video_quality};
       const int frames = viz::renderVideo(run_dir, path, options);
       std::printf("%s: %d frames %dx%d at %g fps (%.1f s of video), %.1f s\n", path.c_str(), frames, video_width,
                   video_height, fps, frames / fps, secondsSince(start));

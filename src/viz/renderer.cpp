@@ -285,7 +285,8 @@ GlContext::~GlContext() {
   glfwTerminate();
 }
 
-OffscreenRenderer::OffscreenRenderer(const mjModel& model, int width, int height) : width_(width), height_(height) {
+OffscreenRenderer::OffscreenRenderer(const mjModel& model, int width, int height, const RenderQuality& quality)
+    : width_(width), height_(height) {
   mjv_defaultScene(&scene_);
   mjv_defaultCamera(&camera_);
   mjv_defaultOption(&option_);
@@ -294,6 +295,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel& model, int width, int height
   if (!model_) throw RenderError("cannot copy the model for rendering");
   model_->vis.global.offwidth = width;
   model_->vis.global.offheight = height;
+  model_->vis.quality.offsamples = quality.multisamples;
+  model_->vis.quality.shadowsize = quality.shadow_size;
   data_.reset(mj_makeData(model_.get()));
   pelvis_body_ = mj_name2id(model_.get(), mjOBJ_BODY, model::names::kPelvis);
   if (pelvis_body_ < 0) throw RenderError("the model has no body named '" + std::string(model::names::kPelvis) + "'");
@@ -356,7 +359,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   char args[256];
   std::snprintf(args, sizeof(args),
                 "ffmpeg -hide_banner -loglevel error -nostats -y -f rawvideo -pix_fmt rgb24 -s %dx%d -r %.6g -i - "
-                "-vf vflip -pix_fmt yuv420p -c:v libx264 -preset medium -crf 20 -movflags +faststart -f mp4 ",
+                "-vf vflip -pix_fmt yuv420p -c:v libx264 -preset veryfast -crf 20 -movflags +faststart -f mp4 ",
                 width, height, fps);
   const std::string command = args + shellQuote(partial_);
   pipe_ = ::popen(command.c_str(), "w");
@@ -397,7 +400,7 @@ Image snapshotRow(const Run& run, int width, int height) {
   const SupportPhase stance = snapshotStance(run);
   const CameraView view = snapshotCamera(run);
   const int tile_width = (width + 2) / 3;
-  OffscreenRenderer renderer(*run.model, tile_width, height);
+  OffscreenRenderer renderer(*run.model, tile_width, height, kStillQuality);
   const std::array<double, 3> times{stance.t_start, 0.5 * (stance.t_start + stance.t_end), stance.t_end};
   const std::array<const char*, 3> moments{"start", "middle", "end"};
   std::vector<Image> tiles;
@@ -444,7 +447,7 @@ int renderVideo(const std::string& run_dir, const std::string& out_mp4, const Vi
   const int frames = static_cast<int>(std::floor((run.times.back() - run.times.front()) / dt + 1e-9)) + 1;
   const std::string condition = conditionLabel(run.config);
   const GlContext gl;
-  OffscreenRenderer renderer(*run.model, options.width, options.height);
+  OffscreenRenderer renderer(*run.model, options.width, options.height, options.quality);
   VideoEncoder encoder(out_mp4, options.width, options.height, options.fps);
   int shown = -1;
   for (int k = 0; k < frames; ++k) {

@@ -104,12 +104,28 @@ class GlContext {
   GLFWwindow* window_ = nullptr;
 };
 
+// How finely MuJoCo draws, the two settings that cost most under software OpenGL (Mesa's
+// llvmpipe draws a multisampled buffer at a third of the plain one's speed).
+struct RenderQuality {
+  // Samples per pixel of the offscreen buffer (anti-aliasing); 0: none.
+  int multisamples = 4;
+  // Width and height of the sun's shadow map, pixels.
+  int shadow_size = 4096;
+};
+
+// Stills (snapshots): MuJoCo's defaults, 4x multisampling and a 4096 shadow map.
+inline constexpr RenderQuality kStillQuality{4, 4096};
+
+// Video frames: no multisampling and a 1024 shadow map, 3x faster than kStillQuality; at 640x360
+// the edges are a little stepped and the shadows a little softer, the motion as readable.
+inline constexpr RenderQuality kVideoQuality{0, 1024};
+
 // MuJoCo's renderer drawing one model into its offscreen buffer at a fixed image size.
 class OffscreenRenderer {
  public:
-  // Copies `model` (its offscreen buffer sized width x height) and makes the scene and the
-  // render context in the current GL context.
-  OffscreenRenderer(const mjModel& model, int width, int height);
+  // Copies `model` (its offscreen buffer sized width x height, drawn at `quality`) and makes the
+  // scene and the render context in the current GL context.
+  OffscreenRenderer(const mjModel& model, int width, int height, const RenderQuality& quality);
   // Frees the render context (the GL context must still be current) and the scene.
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
@@ -138,7 +154,8 @@ class OffscreenRenderer {
   std::vector<unsigned char> pixels_;
 };
 
-// ffmpeg reading raw RGB frames (bottom row first) on a pipe and writing an H.264 MP4.
+// ffmpeg reading raw RGB frames (bottom row first) on a pipe and writing an H.264 MP4 (x264's
+// veryfast preset at CRF 20: a third of the medium preset's time, files no larger).
 class VideoEncoder {
  public:
   // Starts ffmpeg writing PATH.partial; RenderError when ffmpeg is not installed. Ignores SIGPIPE
@@ -170,6 +187,8 @@ struct VideoOptions {
   double speed = 1.0;
   // Print the percentage done on stderr.
   bool progress = false;
+  // Anti-aliasing and shadow map of the frames.
+  RenderQuality quality = kVideoQuality;
 };
 
 // Start, middle and end of the snapshot stance of `run`, drawn side by side into one image of

@@ -16,9 +16,11 @@ import html
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -45,13 +47,59 @@ def display_prefix():
     return list(XVFB)
 
 
-def run_cmd(cmd, what):
-    t0 = time.time()
-    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if proc.returncode != 0:
-        sys.stderr.write(proc.stdout[-4000:])
-        fail(f"{what} failed (exit {proc.returncode}): {' '.join(cmd)}", 1)
-    log(f"{what}: {time.time() - t0:.1f} s")
+# Runs commands, a few at a time in the order given; the first failure stops the others.
+class JobRunner:
+    # `workers` commands at once; nothing running and nothing failed yet.
+    def __init__(self, workers):
+        self.workers = max(1, workers)
+        self.lock = threading.Lock()
+        self.running = set()
+        self.failed = None
+
+    # Sends SIGTERM to the process groups of the commands still running.
+    def stop_others(self):
+        with self.lock:
+            for proc in self.running:
+                try:
+                    os.killpg(proc.pid, signal.SIGTERM)
+                except ProcessLookupError:
+                    pass
+
+    # One command in its own process group (xvfb-run's children stop with it); logs its time,
+    # or records the first failure and stops the others. Nothing starts after a failure.
+    def run_one(self, cmd, what):
+        t0 = time.time()
+        with self.lock:
+            if self.failed:
+                return
+            proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                    start_new_session=True)
+            self.running.add(proc)
+        out, _ = proc.communicate()
+        with self.lock:
+            self.running.discard(proc)
+            if proc.returncode != 0 and not self.failed:
+                self.failed = (what, cmd, proc.returncode, out)
+        if proc.returncode != 0:
+            self.stop_others()
+        else:
+            log(f"{what}: {time.time() - t0:.1f} s")
+
+    # Runs (cmd, what) pairs; fail()s (exit 1) with the first failing one's output and command.
+    def run(self, jobs):
+        with concurrent.futures.ThreadPoolExecutor(max_workers=self.workers) as pool:
+            for fut in [pool.submit(self.run_one, cmd, what) for cmd, what in jobs]:
+                fut.result()
+        if self.failed:
+            what, cmd, code, out = self.failed
+            sys.stderr.write(out[-4000:])
+            fail(f"{what} failed (exit {code}): {' '.join(cmd)}", 1)
+
+
+# Size of a run's qpos.csv in bytes (0 if absent): proportional to its duration, so to its video's cost.
+def walk_length(d, run):
+    path = os.path.join(d, run, "qpos.csv")
+    return os.path.getsize(path) if os.path.isfile(path) else 0
 
 
 def data_uri(path):
@@ -231,7 +279,8 @@ def main():
                     help="no snapshots or videos; the renderer is not needed")
     ap.add_argument("--python", default="/usr/bin/python3" if os.path.exists("/usr/bin/python3")
                     else sys.executable, help="Python with matplotlib for plots.py")
-    ap.add_argument("--jobs", type=int, default=2, help="videos rendered at once")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2,
+                    help="figures, snapshots and videos made at once (default: the number of cores)")
     args = ap.parse_args()
 
     d = args.dir
@@ -258,28 +307,28 @@ def main():
 
     t_start = time.time()
     figdir = os.path.join(d, "figures")
-    run_cmd([args.python, os.path.join(HERE, "plots.py"), "reproduce", d, "--out", figdir], "figures (plots.py)")
-
-    snapshots, videos = {}, []
+    os.makedirs(figdir, exist_ok=True)
+    # One queue on all cores, longest first so that the short jobs fill in at the end: the
+    # videos (longest walk first), the matplotlib figures, then the snapshots.
+    prefix = display_prefix() if render else []
+    snapshots, videos, jobs = {}, [], []
+    if render and not args.no_video:
+        videos = list(args.video_runs or RUNS)
+        os.makedirs(os.path.join(d, "videos"), exist_ok=True)
+        for run in sorted(videos, key=lambda r: -walk_length(d, r)):
+            jobs.append((prefix + [render, "video", os.path.join(d, run), "--out",
+                                   os.path.join(d, "videos", f"{run}.mp4"),
+                                   "--width", "640", "--height", "360"], f"video {run}"))
+    jobs.append(([args.python, os.path.join(HERE, "plots.py"), "reproduce", d, "--out", figdir],
+                 "figures (plots.py)"))
     if render:
-        prefix = display_prefix()
-        jobs = []
         for gait in GAITS:
             out = os.path.join(figdir, f"snapshots_{gait}.png")
             jobs.append((prefix + [render, "snapshots_pair", os.path.join(d, f"{gait}_free"),
                                    os.path.join(d, f"{gait}_zero"), "--out", out,
                                    "--width", "1200", "--height", "800"], f"snapshots {gait}"))
             snapshots[gait] = out
-        if not args.no_video:
-            videos = list(args.video_runs or RUNS)
-            os.makedirs(os.path.join(d, "videos"), exist_ok=True)
-            for run in videos:
-                jobs.append((prefix + [render, "video", os.path.join(d, run), "--out",
-                                       os.path.join(d, "videos", f"{run}.mp4"),
-                                       "--width", "640", "--height", "360"], f"video {run}"))
-        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-            for fut in [pool.submit(run_cmd, cmd, what) for cmd, what in jobs]:
-                fut.result()
+    JobRunner(args.jobs).run(jobs)
 
     page = build_page(d, comp, figdir, snapshots, videos)
     out = os.path.join(d, "report.html")
