@@ -359,7 +359,7 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   char args[256];
   std::snprintf(args, sizeof(args),
                 "ffmpeg -hide_banner -loglevel error -nostats -y -f rawvideo -pix_fmt rgb24 -s %dx%d -r %.6g -i - "
-                "-vf vflip -pix_fmt yuv420p -c:v libx264 -preset veryfast -crf 20 -movflags +faststart -f mp4 ",
+                "-vf vflip -pix_fmt yuv420p -c:v libx264 -preset medium -crf 20 -movflags +faststart -f mp4 ",
                 width, height, fps);
   const std::string command = args + shellQuote(partial_);
   pipe_ = ::popen(command.c_str(), "w");

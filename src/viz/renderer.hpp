@@ -155,7 +155,8 @@ class OffscreenRenderer {
 };
 
 // ffmpeg reading raw RGB frames (bottom row first) on a pipe and writing an H.264 MP4 (x264's
-// veryfast preset at CRF 20: a third of the medium preset's time, files no larger).
+// medium preset at CRF 20: a tenth of a frame's time; veryfast saves half of that but smears the
+// edges where the legs cross).
 class VideoEncoder {
  public:
   // Starts ffmpeg writing PATH.partial; RenderError when ffmpeg is not installed. Ignores SIGPIPE

@@ -308,8 +308,9 @@ def main():
     t_start = time.time()
     figdir = os.path.join(d, "figures")
     os.makedirs(figdir, exist_ok=True)
-    # One queue on all cores, longest first so that the short jobs fill in at the end: the
-    # videos (longest walk first), the matplotlib figures, then the snapshots.
+    # One queue on all cores, roughly longest first so that the short jobs fill in at the end:
+    # the videos (longest walk first), with the figures (single-threaded, as long as a short
+    # video) after the first two, then the snapshots.
     prefix = display_prefix() if render else []
     snapshots, videos, jobs = {}, [], []
     if render and not args.no_video:
@@ -319,8 +320,8 @@ def main():
             jobs.append((prefix + [render, "video", os.path.join(d, run), "--out",
                                    os.path.join(d, "videos", f"{run}.mp4"),
                                    "--width", "640", "--height", "360"], f"video {run}"))
-    jobs.append(([args.python, os.path.join(HERE, "plots.py"), "reproduce", d, "--out", figdir],
-                 "figures (plots.py)"))
+    jobs.insert(min(2, len(jobs)), ([args.python, os.path.join(HERE, "plots.py"), "reproduce", d, "--out", figdir],
+                                    "figures (plots.py)"))
     if render:
         for gait in GAITS:
             out = os.path.join(figdir, f"snapshots_{gait}.png")
