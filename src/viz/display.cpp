@@ -19,6 +19,9 @@ constexpr const char* kDisplayAssets =
     "    <material name=\"viz_floor\" texture=\"viz_floor\" texrepeat=\"1 1\" texuniform=\"true\"/>\n"
     "  </asset>\n";
 
+// Side of the floor's checker squares, m (the texture's texuniform repeat).
+constexpr double kFloorSquare_m = 0.5;
+
 }  // namespace
 
 std::string withDisplayAssets(std::string mjcf) {
@@ -42,6 +45,11 @@ sim::ModelPtr makeDisplayModel(const model::HumanModel& human, const experiment:
   model->stat.extent = 2.0 * c.body.height_m;
   model->stat.center[0] = model->stat.center[1] = 0.0;
   model->stat.center[2] = 0.5 * c.body.height_m;
+  // The plane's third size is only its drawing grid: 0.1 m makes 1000 x 1000 quads, drawn twice a
+  // frame (the shadow map too), a third of a video frame's time under software OpenGL; one quad per
+  // checker square looks the same.
+  const int floor = mj_name2id(model.get(), mjOBJ_GEOM, model::names::kFloorGeom);
+  if (floor >= 0 && model->geom_type[floor] == mjGEOM_PLANE) model->geom_size[3 * floor + 2] = kFloorSquare_m;
   return model;
 }
 

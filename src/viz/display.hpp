@@ -19,7 +19,8 @@ std::string withDisplayAssets(std::string mjcf);
 
 // The model `config` simulates (floor patch placed, its timestep and friction), decorated by
 // withDisplayAssets, with stat.extent/center set to the body's size (2 × height, centred at half
-// height) so the depth range and the shadow map fit the human rather than the parked floor boxes.
+// height) so the depth range and the shadow map fit the human rather than the parked floor boxes,
+// and the floor plane drawn as one quad per checker square (its size[2], a drawing-only value).
 // Same nq and qpos layout as sim::World's model. Throws sim::MujocoError if MuJoCo rejects it.
 sim::ModelPtr makeDisplayModel(const model::HumanModel& human, const experiment::Config& config);
 
