@@ -6,7 +6,8 @@ Usage: report.py DIR [--render BIN] [--no-video] [--video-runs RUN ...] [--no-re
 Figures come from plots.py (run as a subprocess with Debian's /usr/bin/python3 unless
 --python is given), snapshots and MP4 videos from armswing_render (under xvfb-run unless
 DISPLAY is set). Images are embedded as base64 data URIs; videos are linked relatively
-(DIR/videos/<run>.mp4). Exit 2: DIR, a run directory or comparison.json missing; exit 1:
+(DIR/videos/<run>.mp4). The figures, snapshots and videos are made --jobs at a time (default:
+one per core), the longest first. Exit 2: DIR, a run directory or comparison.json missing; exit 1:
 renderer missing (unless --no-render) or a plotting/rendering step failed.
 """
 import argparse
@@ -16,7 +17,6 @@ import html
 import json
 import os
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
@@ -47,43 +47,28 @@ def display_prefix():
     return list(XVFB)
 
 
-# Runs commands, a few at a time in the order given; the first failure stops the others.
+# Runs commands, a few at a time in the order given; after the first failure no more start, and
+# those running finish (each writes whole files or none, so none is left half-written).
 class JobRunner:
-    # `workers` commands at once; nothing running and nothing failed yet.
+    # `workers` commands at once; nothing failed yet.
     def __init__(self, workers):
         self.workers = max(1, workers)
         self.lock = threading.Lock()
-        self.running = set()
         self.failed = None
 
-    # Sends SIGTERM to the process groups of the commands still running.
-    def stop_others(self):
-        with self.lock:
-            for proc in self.running:
-                try:
-                    os.killpg(proc.pid, signal.SIGTERM)
-                except ProcessLookupError:
-                    pass
-
-    # One command in its own process group (xvfb-run's children stop with it); logs its time,
-    # or records the first failure and stops the others. Nothing starts after a failure.
+    # One command, unless one has failed already; logs its time, or records it as the first failure.
     def run_one(self, cmd, what):
-        t0 = time.time()
         with self.lock:
             if self.failed:
                 return
-            proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                                    start_new_session=True)
-            self.running.add(proc)
-        out, _ = proc.communicate()
-        with self.lock:
-            self.running.discard(proc)
-            if proc.returncode != 0 and not self.failed:
-                self.failed = (what, cmd, proc.returncode, out)
-        if proc.returncode != 0:
-            self.stop_others()
-        else:
+        t0 = time.time()
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if proc.returncode == 0:
             log(f"{what}: {time.time() - t0:.1f} s")
+            return
+        with self.lock:
+            if not self.failed:
+                self.failed = (what, cmd, proc.returncode, proc.stdout)
 
     # Runs (cmd, what) pairs; fail()s (exit 1) with the first failing one's output and command.
     def run(self, jobs):

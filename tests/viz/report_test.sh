@@ -70,6 +70,17 @@ expect_rc 2 "$tmp/nocomp"
 expect_rc 1 "$out" --render "$tmp/no_such_renderer"
 [ ! -e "$out/report.html" ] || fail "a failed run wrote report.html"
 
+# A job failing among the others (a renderer that exits 3): exit 1 naming it, no page.
+printf '#!/bin/sh\necho "fake renderer: failing on purpose"\nexit 3\n' > "$tmp/failing_render"
+chmod +x "$tmp/failing_render"
+rc=0
+"$py" "$report" "$out" --render "$tmp/failing_render" > /dev/null 2> "$tmp/failing.err" || rc=$?
+[ "$rc" -eq 1 ] || { cat "$tmp/failing.err" >&2; fail "a failing renderer: exit $rc, expected 1"; }
+grep -q "failed (exit 3)" "$tmp/failing.err" && grep -q "failing on purpose" "$tmp/failing.err" ||
+  { cat "$tmp/failing.err" >&2; fail "a failing renderer: the message names neither the job nor its output"; }
+[ ! -e "$out/report.html" ] || fail "a failing renderer wrote report.html"
+echo "  ok exit 1 (a failing job): $(grep 'error:' "$tmp/failing.err" | head -n 1 | cut -c1-100)"
+
 # The page: snapshots and one video.
 t0=$SECONDS
 "$py" "$report" "$out" --render "$render" --video-runs dynamic_zero > "$tmp/report.out" 2> "$tmp/report.err" ||
