@@ -116,8 +116,8 @@ struct RenderQuality {
 // Stills (snapshots): MuJoCo's defaults, 4x multisampling and a 4096 shadow map.
 inline constexpr RenderQuality kStillQuality{4, 4096};
 
-// Video frames: no multisampling and a 1024 shadow map, 3x faster than kStillQuality; at 640x360
-// the edges are a little stepped and the shadows a little softer, the motion as readable.
+// Video frames: no multisampling and a 1024 shadow map, a quarter of kStillQuality's time a frame;
+// at 640x360 the edges are a little stepped and the shadows a little softer, the motion as readable.
 inline constexpr RenderQuality kVideoQuality{0, 1024};
 
 // MuJoCo's renderer drawing one model into its offscreen buffer at a fixed image size.
