@@ -6,7 +6,8 @@ Usage: report.py DIR [--render BIN] [--no-video] [--video-runs RUN ...] [--no-re
 Figures come from plots.py (run as a subprocess with Debian's /usr/bin/python3 unless
 --python is given), snapshots and MP4 videos from armswing_render (under xvfb-run unless
 DISPLAY is set). Images are embedded as base64 data URIs; videos are linked relatively
-(DIR/videos/<run>.mp4). Exit 2: DIR, a run directory or comparison.json missing; exit 1:
+(DIR/videos/<run>.mp4). The figures, snapshots and videos are made --jobs at a time (default:
+one per core), the longest first. Exit 2: DIR, a run directory or comparison.json missing; exit 1:
 renderer missing (unless --no-render) or a plotting/rendering step failed.
 """
 import argparse
@@ -19,6 +20,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -45,13 +47,44 @@ def display_prefix():
     return list(XVFB)
 
 
-def run_cmd(cmd, what):
-    t0 = time.time()
-    proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    if proc.returncode != 0:
-        sys.stderr.write(proc.stdout[-4000:])
-        fail(f"{what} failed (exit {proc.returncode}): {' '.join(cmd)}", 1)
-    log(f"{what}: {time.time() - t0:.1f} s")
+# Runs commands, a few at a time in the order given; after the first failure no more start, and
+# those running finish (each writes whole files or none, so none is left half-written).
+class JobRunner:
+    # `workers` commands at once; nothing failed yet.
+    def __init__(self, workers):
+        self.workers = max(1, workers)
+        self.lock = threading.Lock()
+        self.failed = None
+
+    # One command, unless one has failed already; logs its time, or records it as the first failure.
+    def run_one(self, cmd, what):
+        with self.lock:
+            if self.failed:
+                return
+        t0 = time.time()
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if proc.returncode == 0:
+            log(f"{what}: {time.time() - t0:.1f} s")
+            return
+        with self.lock:
+            if not self.failed:
+                self.failed = (what, cmd, proc.returncode, proc.stdout)
+
+    # Runs (cmd, what) pairs; fail()s (exit 1) with the first failing one's output and command.
+    def run(self, jobs):
+        with concurrent.futures.ThreadPoolExecutor(max_workers=self.workers) as pool:
+            for fut in [pool.submit(self.run_one, cmd, what) for cmd, what in jobs]:
+                fut.result()
+        if self.failed:
+            what, cmd, code, out = self.failed
+            sys.stderr.write(out[-4000:])
+            fail(f"{what} failed (exit {code}): {' '.join(cmd)}", 1)
+
+
+# Size of a run's qpos.csv in bytes (0 if absent): proportional to its duration, so to its video's cost.
+def walk_length(d, run):
+    path = os.path.join(d, run, "qpos.csv")
+    return os.path.getsize(path) if os.path.isfile(path) else 0
 
 
 def data_uri(path):
@@ -231,7 +264,8 @@ def main():
                     help="no snapshots or videos; the renderer is not needed")
     ap.add_argument("--python", default="/usr/bin/python3" if os.path.exists("/usr/bin/python3")
                     else sys.executable, help="Python with matplotlib for plots.py")
-    ap.add_argument("--jobs", type=int, default=2, help="videos rendered at once")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2,
+                    help="figures, snapshots and videos made at once (default: the number of cores)")
     args = ap.parse_args()
 
     d = args.dir
@@ -258,28 +292,29 @@ def main():
 
     t_start = time.time()
     figdir = os.path.join(d, "figures")
-    run_cmd([args.python, os.path.join(HERE, "plots.py"), "reproduce", d, "--out", figdir], "figures (plots.py)")
-
-    snapshots, videos = {}, []
+    os.makedirs(figdir, exist_ok=True)
+    # One queue on all cores, roughly longest first so that the short jobs fill in at the end:
+    # the videos (longest walk first), with the figures (single-threaded, as long as a short
+    # video) after the first two, then the snapshots.
+    prefix = display_prefix() if render else []
+    snapshots, videos, jobs = {}, [], []
+    if render and not args.no_video:
+        videos = list(args.video_runs or RUNS)
+        os.makedirs(os.path.join(d, "videos"), exist_ok=True)
+        for run in sorted(videos, key=lambda r: -walk_length(d, r)):
+            jobs.append((prefix + [render, "video", os.path.join(d, run), "--out",
+                                   os.path.join(d, "videos", f"{run}.mp4"),
+                                   "--width", "640", "--height", "360"], f"video {run}"))
+    jobs.insert(min(2, len(jobs)), ([args.python, os.path.join(HERE, "plots.py"), "reproduce", d, "--out", figdir],
+                                    "figures (plots.py)"))
     if render:
-        prefix = display_prefix()
-        jobs = []
         for gait in GAITS:
             out = os.path.join(figdir, f"snapshots_{gait}.png")
             jobs.append((prefix + [render, "snapshots_pair", os.path.join(d, f"{gait}_free"),
                                    os.path.join(d, f"{gait}_zero"), "--out", out,
                                    "--width", "1200", "--height", "800"], f"snapshots {gait}"))
             snapshots[gait] = out
-        if not args.no_video:
-            videos = list(args.video_runs or RUNS)
-            os.makedirs(os.path.join(d, "videos"), exist_ok=True)
-            for run in videos:
-                jobs.append((prefix + [render, "video", os.path.join(d, run), "--out",
-                                       os.path.join(d, "videos", f"{run}.mp4"),
-                                       "--width", "640", "--height", "360"], f"video {run}"))
-        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-            for fut in [pool.submit(run_cmd, cmd, what) for cmd, what in jobs]:
-                fut.result()
+    JobRunner(args.jobs).run(jobs)
 
     page = build_page(d, comp, figdir, snapshots, videos)
     out = os.path.join(d, "report.html")
