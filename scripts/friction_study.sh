@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The paper's friction claim put to the test: ground.friction swept from 0.1 to 1.0, and a
 # 1 m floor patch of lower friction from x = 1 m, for both presets, stance-foot moment free and
-# zero. Writes runs/friction/<preset>_<condition>_{friction,patch}/sweep.csv (see README).
+# zero. Writes runs/friction/<preset>_<condition>_{friction,patch}/study.csv (docs/results.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

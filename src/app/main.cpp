@@ -272,20 +272,28 @@ int cmdReproduce(const std::string& config_dir, const std::string& out_dir, int 
   return status;
 }
 
-// `armswing sweep`: one key over a list of values.
+// `armswing sweep`: one key over a list of values, as a one-grid study (study.csv, points/<id>/).
 int cmdSweep(const std::string& config_path, const std::vector<std::string>& sets, const std::string& vary,
              const std::string& out_dir, int jobs) {
-  const auto [key, values] = experiment::parseGridAxis(vary, "--vary");
-  const nlohmann::json table =
-      experiment::sweep(config_path, sets, key, values, out_dir, parallelJobs(jobs), ::isatty(STDERR_FILENO));
-  std::printf("%s/sweep.csv, sweep.json\n", out_dir.c_str());
+  experiment::StudyRequest request;
+  request.config_path = config_path;
+  request.sets = sets;
+  request.grids = {experiment::parseGridAxis(vary, "--vary")};
+  request.out_dir = out_dir;
+  request.grid_option = "--vary";
+  const std::vector<experiment::PreparedPoint> points = experiment::prepareStudy(request);
+  experiment::StudyBackend backend;
+  backend.parallel = parallelJobs(jobs);
+  const nlohmann::json table = experiment::runStudy(request, points, backend, false, ::isatty(STDERR_FILENO)).rows;
+  const std::string& key = request.grids[0].key;
+  std::printf("%s/study.csv, study.json\n", out_dir.c_str());
   std::printf("  %-28s %-9s %10s %10s %12s %12s\n", key.c_str(), "status", "range L°", "range R°", "RMS |m_z|", "yaw slip°");
   int not_finished = 0;
   for (const auto& r : table) {
     const std::string status = r["status"].get<std::string>();
     if (status != "finished") ++not_finished;
     if (status == "error") {
-      std::printf("  %-28s error (see %s/logs/)\n", r[key].get<std::string>().c_str(), out_dir.c_str());
+      std::printf("  %-28s error: %s\n", r[key].get<std::string>().c_str(), r["reason"].get<std::string>().c_str());
       continue;
     }
     std::printf("  %-28s %-9s %10s %10s %12s %12s\n", r[key].get<std::string>().c_str(),
@@ -466,9 +474,10 @@ void addStudyCommand(CLI::App& app, CommandLine& c, const std::string& keys_help
 
 // Defines sweep, view, columns and compare.
 void addStudyCommands(CLI::App& app, CommandLine& c, const std::string& keys_help) {
-  c.sweep = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value. A point "
-                                        "that falls, fails or is infeasible is data: it is marked in the table (its "
-                                        "status and reason; empty measures where it had no steady state) and the "
+  c.sweep = app.add_subcommand("sweep", "Vary one config key over a list of values, one walk per value: a study "
+                                        "with one grid (DIR/study.csv, study.json, points/<index>_<key>=<value>/). A "
+                                        "point that falls, fails or is infeasible is data: it is marked in the table "
+                                        "(its status and reason; empty measures where it had no steady state) and the "
                                         "sweep still exits 0");
   c.sweep->add_option("--config", c.config_path, "YAML config file")->check(CLI::ExistingFile);
   c.sweep->add_option("--vary", c.vary, "key=v1,v2,... e.g. control.foot_moment_limit=0,2,5,10")->required();

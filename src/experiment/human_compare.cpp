@@ -181,7 +181,7 @@ nlohmann::json loadRunSummary(const std::string& run_dir) {
   if (!fs::exists(path)) {
     std::string hint;
     if (fs::exists(fs::path(run_dir) / "comparison.json")) hint = " (a reproduce directory: give one of its runs, e.g. " + run_dir + "/dynamic_zero)";
-    if (fs::exists(fs::path(run_dir) / "sweep.json")) hint = " (a sweep directory: give one of its points' run directories)";
+    if (fs::exists(fs::path(run_dir) / "study.json")) hint = " (a study or sweep directory: give one of its points/<id> run directories)";
     throw std::invalid_argument(path.string() + ": no such file: '" + run_dir + "' is not an armswing run directory" + hint);
   }
   std::ifstream f(path);

@@ -102,37 +102,6 @@ nlohmann::json reproduce(const std::string& config_dir, const std::string& out_d
   return comparison;
 }
 
-nlohmann::json sweep(const std::string& config_path, const std::vector<std::string>& sets, const std::string& vary_key,
-                     const std::vector<std::string>& values, const std::string& out_dir, int parallel, bool progress) {
-  if (values.empty()) throw ConfigError("--vary " + vary_key + ": no values given; allowed: key=v1,v2,...");
-  std::vector<BatchJob> jobs;
-  for (const std::string& value : values) {
-    std::vector<std::string> point_sets = sets;
-    point_sets.push_back(vary_key + "=" + value);
-    // Every point is valid before any walk runs; messages name the varied value "--vary KEY".
-    loadConfig(config_path, sets, {{point_sets.back(), "--vary " + vary_key}});
-    BatchJob job{keyValueName(vary_key, value), {}, (fs::path(out_dir) / keyValueName(vary_key, value)).string()};
-    if (!config_path.empty()) job.args = {"--config", config_path};
-    for (const std::string& s : point_sets) job.args.insert(job.args.end(), {"--set", s});
-    jobs.push_back(job);
-  }
-  fs::create_directories(out_dir);
-  const std::vector<int> status = runBatch(jobs, parallel, (fs::path(out_dir) / "logs").string(), progress);
-  ordered_json table = ordered_json::array();
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    ordered_json row;
-    row[vary_key] = values[i];
-    row.update(runMetrics(jobs[i].out_dir, status[i]));
-    table.push_back(row);
-  }
-  // Interrupted or not, the table lists every point; unfinished ones have status "error".
-  writeFileAtomically((fs::path(out_dir) / "sweep.json").string(),
-                      ordered_json{{"vary", vary_key}, {"set", sets}, {"config", config_path}, {"points", table}}.dump(2) + "\n");
-  writeFileAtomically((fs::path(out_dir) / "sweep.csv").string(), toCsv(table));
-  if (interruptRequested()) throw Interrupted();
-  return table;
-}
-
 int failedClaims(const nlohmann::json& comparison) {
   int failed = 0;
   for (const char* gait : {"static", "dynamic"}) {

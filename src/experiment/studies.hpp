@@ -1,5 +1,5 @@
-// The studies built from many walks: `reproduce` (the paper's four runs and its claims put to the
-// test) and `sweep` (one key varied over a list of values). Both run their walks with runBatch.
+// The paper's study built from many walks: `reproduce` (its four runs and its claims put to the
+// test), run with runBatch. (`sweep`, one key over a list of values, is a one-grid study: study.hpp.)
 #pragma once
 
 #include <string>
@@ -14,12 +14,6 @@ namespace armswing::experiment {
 // `out_dir`/comparison.json. Returns the comparison. Throws ConfigError before any walk for bad
 // configs.
 nlohmann::json reproduce(const std::string& config_dir, const std::string& out_dir, int parallel, bool progress);
-
-// Runs one walk per value of `vary_key` (config `config_path` + `sets` + key=value) into
-// `out_dir`/<key>=<value>/ and writes `out_dir`/sweep.csv and sweep.json (one row of metrics per
-// value). Every point's config is validated before any walk runs. Returns the table.
-nlohmann::json sweep(const std::string& config_path, const std::vector<std::string>& sets, const std::string& vary_key,
-                     const std::vector<std::string>& values, const std::string& out_dir, int parallel, bool progress);
 
 // Number of claims of the comparison that fail.
 int failedClaims(const nlohmann::json& comparison);

@@ -97,7 +97,9 @@ std::vector<PreparedPoint> prepareStudy(const StudyRequest& request) {
     for (size_t k = 0; k < point.values.size(); ++k) {
       const auto& [key, value] = point.values[k];
       const bool sampled = k >= point.values.size() - request.sample_axes.size();
-      varied.push_back({key + "=" + value, "point " + point.id + ", " + (sampled ? "--sample " : "--grid ") + key});
+      const std::string option = sampled ? std::string("--sample ") : request.grid_option + " ";
+      const bool named_alone = !sampled && request.grid_option != "--grid";
+      varied.push_back({key + "=" + value, (named_alone ? "" : "point " + point.id + ", ") + option + key});
       p.sets.push_back(key + "=" + value);
     }
     try {

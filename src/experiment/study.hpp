@@ -28,6 +28,9 @@ struct StudyRequest {
   std::uint64_t seed = 1;
   // The study directory.
   std::string out_dir;
+  // The option the grids came from, as bad values are named: "--grid" (with the point's id) for
+  // `study`, "--vary" (the option alone) for `sweep`.
+  std::string grid_option = "--grid";
 };
 
 // A point made ready to walk: its id and values, every --set of its walk, its config as YAML.

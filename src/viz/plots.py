@@ -230,10 +230,10 @@ class Sweep:
 
     def __init__(self, path, key, values, columns, meta, gait, samples):
         self.path = path
-        self.key = key            # the varied config key (first column of sweep.csv)
+        self.key = key            # the varied config key (the column after `point` in study.csv)
         self.values = values      # list of the key's values as strings, in file order
         self.columns = columns    # column name -> list of strings
-        self.meta = meta          # sweep.json ({} when absent)
+        self.meta = meta          # study.json ({} when absent)
         self.gait = gait          # gait.type of the points ('' when unknown)
         self.samples = samples    # per point: steady-state samples of its summary.json (-1: unknown)
 
@@ -263,22 +263,26 @@ class Sweep:
                      self.gait, [self.samples[i] for i in order])
 
 
-# Loads a sweep directory (sweep.csv required, sweep.json optional).
+# Loads a sweep directory: `armswing sweep --out DIR` (a study with one grid: study.csv with the
+# point id then the varied key, study.json, points/<id>/).
 def load_sweep(path):
     require_dir(path, "sweep directory")
-    csv_path = os.path.join(path, "sweep.csv")
+    csv_path = os.path.join(path, "study.csv")
     header, rows = read_csv(csv_path, "an armswing sweep directory: `armswing sweep --out DIR` writes one")
-    require_columns(csv_path, header, SWEEP_COLUMNS)
+    require_columns(csv_path, header, ["point"] + SWEEP_COLUMNS)
     if not rows:
         raise InputError(f"'{csv_path}' has a header but no data rows")
-    key = header[0]
-    if key in SWEEP_COLUMNS:
-        raise InputError(f"'{csv_path}': the first column should be the varied key, not {key!r}")
+    key = header[1] if len(header) > 1 else ""
+    if header[0] != "point" or key in SWEEP_COLUMNS:
+        raise InputError(f"'{csv_path}': not a sweep's table (want the columns point, then the one varied key; "
+                         "a study of several keys is drawn by its own figures/)")
     columns = {name: [row[j].strip() for row in rows] for j, name in enumerate(header)}
-    meta = read_json(os.path.join(path, "sweep.json"))
+    meta = read_json(os.path.join(path, "study.json"))
+    if len(meta.get("grid", [])) + len(meta.get("sample", [])) > 1:
+        raise InputError(f"'{path}' is a study of several keys, not a sweep of one; its figures are in {path}/figures")
     gait, samples = "", []
-    for value in columns[key]:
-        point = os.path.join(path, f"{key}={value}")
+    for point_id in columns["point"]:
+        point = os.path.join(path, "points", point_id)
         gait = gait or read_config(os.path.join(point, "config.yaml")).get("gait.type", "")
         steady = read_json(os.path.join(point, "summary.json")).get("steady_state", {})
         n = steady.get("samples") if isinstance(steady, dict) else None
@@ -659,7 +663,7 @@ def key_label(key):
     return f"{key} ({KEY_UNITS[key]})" if key in KEY_UNITS else key
 
 
-# Legend labels of the sweeps: --labels, else what their sweep.json --set lists do not share.
+# Legend labels of the sweeps: --labels, else what their study.json --set lists do not share.
 def sweep_labels(sweeps, labels):
     if labels:
         return labels
@@ -854,9 +858,9 @@ def build_parser():
                        description="control.foot_moment_limit: arm_swing_vs_moment_limit; "
                                    "ground.friction or ground.patch_friction: yaw_slip_vs_friction; "
                                    "any other key: arm_swing_vs_<key>.")
-    p.add_argument("dirs", metavar="DIR", nargs="+", help="sweep directory (sweep.csv)")
+    p.add_argument("dirs", metavar="DIR", nargs="+", help="sweep directory (study.csv of `armswing sweep`)")
     p.add_argument("--labels", metavar="LABEL", nargs="+",
-                   help="legend label per DIR (default: from sweep.json's --set list)")
+                   help="legend label per DIR (default: from study.json's --set list)")
     p.add_argument("--out", metavar="OUTDIR", help="output directory (default: first DIR/figures)")
     return parser
 

@@ -32,23 +32,23 @@ TEST(Interrupt, CtrlCInASweepKeepsFinishedPointsAndLeavesNothingHalfWritten) {
   ::setpgid(child, child);
   // Wait until the first point has finished, then press Ctrl-C (SIGINT to the whole group).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (!fs::exists(out / "ground.friction=0.3" / "summary.json") && std::chrono::steady_clock::now() < deadline) {
+  while (!fs::exists(out / "points" / "0000_ground.friction=0.3" / "summary.json") && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  ASSERT_TRUE(fs::exists(out / "ground.friction=0.3" / "summary.json"));
+  ASSERT_TRUE(fs::exists(out / "points" / "0000_ground.friction=0.3" / "summary.json"));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the next walk is under way
   ::kill(-child, SIGINT);
   int raw = 0;
   ::waitpid(child, &raw, 0);
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 130);
-  EXPECT_TRUE(fs::exists(out / "sweep.csv"));
-  EXPECT_TRUE(fs::exists(out / "sweep.json"));
+  EXPECT_TRUE(fs::exists(out / "study.csv"));
+  EXPECT_TRUE(fs::exists(out / "study.json"));
   int finished = 0;
-  for (const auto& entry : fs::directory_iterator(out)) {
+  for (const auto& entry : fs::directory_iterator(out / "points")) {
     const std::string name = entry.path().filename().string();
     EXPECT_EQ(name.find(".partial"), std::string::npos) << name;  // no staging directory left
-    if (name.rfind("ground.friction=", 0) == 0) {
+    if (name.find("_ground.friction=") == 4) {
       EXPECT_TRUE(fs::exists(entry.path() / "summary.json")) << name;  // only complete runs exist
       ++finished;
     }

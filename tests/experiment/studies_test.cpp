@@ -60,7 +60,7 @@ TEST(Studies, ArmSwingFallsAsTheAllowedMomentGrows) {
                      " --set control.foot_moment=limit --vary control.foot_moment_limit=0,1,2,5,10,20,40 --out " +
                      out.string()),
             0);
-  std::ifstream f(out / "sweep.json");
+  std::ifstream f(out / "study.json");
   const nlohmann::json points = nlohmann::json::parse(f)["points"];
   ASSERT_EQ(points.size(), 7u);
   // Summed range of both arms: over the whole steady state, and the median per stride.
@@ -160,10 +160,11 @@ TEST(Studies, SweepPointIsByteIdenticalToTheWalkAlone) {
   const std::string common = "--config " + preset("dynamic") + " --set gait.steps=4 --set control.foot_moment=zero";
   ASSERT_EQ(armswing("sweep " + common + " --vary ground.friction=0.5,0.8 --out " + out.string()), 0);
   ASSERT_EQ(armswing("walk " + common + " --set ground.friction=0.8 --out " + alone.string()), 0);
-  const std::string a = slurp(out / "ground.friction=0.8" / "timeseries.csv"), b = slurp(alone / "timeseries.csv");
+  const fs::path point = out / "points" / "0001_ground.friction=0.8";
+  const std::string a = slurp(point / "timeseries.csv"), b = slurp(alone / "timeseries.csv");
   EXPECT_GT(a.size(), 10000u);
   EXPECT_TRUE(a == b) << "timeseries.csv differs between the sweep point and the walk alone";
-  EXPECT_EQ(slurp(out / "ground.friction=0.8" / "config.yaml"), slurp(alone / "config.yaml"));
+  EXPECT_EQ(slurp(point / "config.yaml"), slurp(alone / "config.yaml"));
   fs::remove_all(out);
   fs::remove_all(alone);
 }
@@ -173,7 +174,7 @@ TEST(Studies, SweepMarksAFallAndStillSucceeds) {
   ASSERT_EQ(armswing("sweep --config " + preset("dynamic") + " --set gait.steps=6 --vary ground.friction=0.05,1 --out " +
                      out.string()),
             0);
-  std::ifstream f(out / "sweep.json");
+  std::ifstream f(out / "study.json");
   const nlohmann::json points = nlohmann::json::parse(f)["points"];
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0]["status"], "fell");
