@@ -9,6 +9,7 @@
 #include "cli/cli_parse.hpp"
 #include "sim/mujoco_support.hpp"
 #include "viz/renderer.hpp"
+#include "viz/snapshot_placement.hpp"
 
 using namespace armswing;
 
@@ -35,13 +36,24 @@ int main(int argc, char** argv) {
   int width = 1280, height = 720, pair_width = 1280, pair_height = 1280, video_width = 1280, video_height = 720;
   double fps = 30.0, speed = 1.0;
   viz::RenderQuality video_quality = viz::kVideoQuality;
+  viz::SnapshotOptions snap_options;
+  std::string video_camera = "side";
 
-  CLI::App* snap = app.add_subcommand("snapshots", "Three poses (start, middle, end) of the first steady-state left "
-                                                   "stance, side by side, as a PNG");
+  CLI::App* snap = app.add_subcommand("snapshots", "Poses side by side as a PNG: by default the start, middle and end "
+                                                   "of a left stance from the middle of the steady state; --at or "
+                                                   "--step place them. A run that did not finish carries a red banner");
   snap->add_option("RUN_DIR", run_dir, "Run directory written by armswing walk")->required();
   snap->add_option("--out", out, "PNG to write (default: RUN_DIR/snapshots.png)");
   snap->add_option("--width", width, "Image width, pixels")->capture_default_str()->check(CLI::Range(48, 8192));
   snap->add_option("--height", height, "Image height, pixels")->capture_default_str()->check(CLI::Range(16, 8192));
+  snap->add_option("--at", snap_options.at, "Times of the poses, s, e.g. --at 4.2,4.5,4.8 (one tile each)")
+      ->delimiter(',');
+  snap->add_option("--step", snap_options.step, "Show this step's single support (start, middle, end)")
+      ->check(CLI::PositiveNumber)
+      ->excludes("--at");
+  snap->add_option("--camera", snap_options.camera, "Camera: oblique, side, front, top or follow")
+      ->capture_default_str()
+      ->check(CLI::IsMember(viz::cameraPresetNames()));
 
   CLI::App* pair = app.add_subcommand("snapshots_pair", "The three poses of two runs, free foot moment above zero "
                                                         "(the paper's Figs. 6 and 7), as one PNG");
@@ -53,7 +65,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(32, 8192));
 
-  CLI::App* video = app.add_subcommand("video", "The whole run as an H.264 MP4, camera tracking the pelvis from the side");
+  CLI::App* video = app.add_subcommand("video", "The whole run as an H.264 MP4, the camera following the pelvis; a run "
+                                               "that did not finish carries a red banner");
   video->add_option("RUN_DIR", run_dir, "Run directory written by armswing walk")->required();
   video->add_option("--out", out, "MP4 to write (default: RUN_DIR/video.mp4)");
   video->add_option("--width", video_width, "Frame width, pixels (even)")->capture_default_str()->check(CLI::Range(16, 8192));
@@ -64,6 +77,9 @@ int main(int argc, char** argv) {
   video->add_option("--speed", speed, "Simulated seconds per video second")
       ->capture_default_str()
       ->check(CLI::Range(0.01, 100.0));
+  video->add_option("--camera", video_camera, "Camera: oblique, side, front, top or follow")
+      ->capture_default_str()
+      ->check(CLI::IsMember(viz::cameraPresetNames()));
   video->add_option("--multisamples", video_quality.multisamples, "Anti-aliasing samples per pixel (0: none; 4: the snapshots')")
       ->capture_default_str()
       ->check(CLI::Range(0, 16));
@@ -77,17 +93,18 @@ int main(int argc, char** argv) {
   return armswing::cli::runCommand("armswing_render", [&] {
     if (*snap) {
       const std::string path = out.empty() ? inRunDir(run_dir, "snapshots.png") : out;
-      const viz::SupportPhase s = viz::renderSnapshots(run_dir, path, width, height);
-      std::printf("%s: %dx%d, left stance of step %d (t = %.2f to %.2f s), %.1f s\n", path.c_str(), width, height,
-                  s.step, s.t_start, s.t_end, secondsSince(start));
+      const viz::SnapshotShown s = viz::renderSnapshots(run_dir, path, width, height, snap_options);
+      std::printf("%s: %dx%d, %s, camera %s, %.1f s\n", path.c_str(), width, height, s.what.c_str(),
+                  snap_options.camera.c_str(), secondsSince(start));
+      if (!s.banner.empty()) std::printf("  the run did not finish: %s\n", s.banner.c_str());
     } else if (*pair) {
       const auto s = viz::renderSnapshotsPair(free_dir, zero_dir, out, pair_width, pair_height);
-      std::printf("%s: %dx%d, left stance of step %d (top) and step %d (bottom), %.1f s\n", out.c_str(), pair_width,
-                  pair_height, s[0].step, s[1].step, secondsSince(start));
+      std::printf("%s: %dx%d, top: %s; bottom: %s, %.1f s\n", out.c_str(), pair_width, pair_height, s[0].what.c_str(),
+                  s[1].what.c_str(), secondsSince(start));
     } else if (*video) {
       const std::string path = out.empty() ? inRunDir(run_dir, "video.mp4") : out;
-      const viz::VideoOptions options{video_width, video_height, fps, speed, static_cast<bool>(::isatty(STDERR_FILENO)),
-                                      video_quality};
+      const viz::VideoOptions options{video_width, video_height, fps,          speed,
+                                      static_cast<bool>(::isatty(STDERR_FILENO)), video_quality, video_camera};
       const int frames = viz::renderVideo(run_dir, path, options);
       std::printf("%s: %d frames %dx%d at %g fps (%.1f s of video), %.1f s\n", path.c_str(), frames, video_width,
                   video_height, fps, frames / fps, secondsSince(start));

@@ -1,5 +1,7 @@
 #include "viz/renderer.hpp"
 
+#include "viz/snapshot_placement.hpp"
+
 #include <GLFW/glfw3.h>
 #include <lodepng.h>
 #include <sys/wait.h>
@@ -185,20 +187,6 @@ Run loadRun(const std::string& dir) {
   return run;
 }
 
-SupportPhase snapshotStance(const Run& run) {
-  const int last_steady = run.config.gait.steps - 2;
-  const SupportPhase* first_left = nullptr;
-  for (const SupportPhase& p : run.phases) {
-    if (p.support != "left") continue;
-    if (p.step >= 3 && p.step <= last_steady) return p;
-    if (!first_left) first_left = &p;
-  }
-  if (!first_left) {
-    throw InputError(run.dir + "/timeseries.csv: no left single support (did the walk fall before its first step?)");
-  }
-  return *first_left;
-}
-
 Image composeRow(const std::vector<Image>& tiles) {
   Image out;
   if (tiles.empty()) return out;
@@ -263,16 +251,6 @@ void requireOutputPath(const std::string& path) {
   if (fs::exists(path) && !fs::is_regular_file(path)) {
     throw InputError("output '" + path + "' exists and is not a regular file");
   }
-}
-
-CameraView snapshotCamera(const Run& run) {
-  const double h = run.config.body.height_m;
-  return CameraView{125.0, -8.0, 1.55 * h, 0.0, 0.5 * h};
-}
-
-CameraView videoCamera(const Run& run) {
-  const double h = run.config.body.height_m;
-  return CameraView{90.0, -6.0, 1.55 * h, 0.0, 0.48 * h};
 }
 
 GlContext::GlContext() {
@@ -341,6 +319,9 @@ const std::vector<unsigned char>& OffscreenRenderer::render(const std::vector<do
   if (!overlay_left.empty() || !overlay_right.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay_left.c_str(), overlay_right.c_str(), &context_);
   }
+  if (!banner_.empty()) {
+    mjr_overlay(mjFONT_BIG, mjGRID_BOTTOMLEFT, viewport, banner_.c_str(), nullptr, &context_);
+  }
   mjr_readPixels(pixels_.data(), nullptr, viewport, &context_);
   return pixels_;
 }
@@ -396,43 +377,52 @@ void VideoEncoder::finish() {
   }
 }
 
-Image snapshotRow(const Run& run, int width, int height) {
-  const SupportPhase stance = snapshotStance(run);
-  const CameraView view = snapshotCamera(run);
-  const int tile_width = (width + 2) / 3;
+Image snapshotRow(const Run& run, int width, int height, const SnapshotOptions& options, SnapshotShown* shown) {
+  const SnapshotPlan plan = planSnapshots(run, options.at, options.step);
+  const CameraView view = cameraPreset(run, options.camera);
+  const std::string banner = endingBanner(run.dir, false);
+  const int n = static_cast<int>(plan.times.size());
+  const int tile_width = (width + n - 1) / n;
   OffscreenRenderer renderer(*run.model, tile_width, height, kStillQuality);
-  const std::array<double, 3> times{stance.t_start, 0.5 * (stance.t_start + stance.t_end), stance.t_end};
-  const std::array<const char*, 3> moments{"start", "middle", "end"};
+  renderer.setBanner(banner);
   std::vector<Image> tiles;
-  for (size_t i = 0; i < times.size(); ++i) {
-    const size_t sample = run.sampleAt(times[i]);
+  for (int i = 0; i < n; ++i) {
+    const size_t sample = run.sampleAt(plan.times[i]);
+    const SupportPhase* phase = run.phaseAt(run.times[sample]);
     char right[64];
-    std::snprintf(right, sizeof(right), "step %d\nt = %.2f s", stance.step, run.times[sample]);
-    const std::string left = conditionLabel(run.config) + "\nleft stance " + moments[i];
+    std::snprintf(right, sizeof(right), "step %d\nt = %.2f s", phase ? phase->step : 0, run.times[sample]);
+    const std::string left = conditionLabel(run.config) + "\n" + plan.captions[i];
     tiles.push_back(renderer.renderImage(run.qpos[sample], view, left, right));
   }
+  if (shown) *shown = {plan.what, endingBanner(run.dir, true)};
   return cropWidth(composeRow(tiles), width);
 }
 
-SupportPhase renderSnapshots(const std::string& run_dir, const std::string& out_png, int width, int height) {
+SnapshotShown renderSnapshots(const std::string& run_dir, const std::string& out_png, int width, int height,
+                              const SnapshotOptions& options) {
   const Run run = loadRun(run_dir);
   requireOutputPath(out_png);
-  const SupportPhase stance = snapshotStance(run);
+  planSnapshots(run, options.at, options.step);  // a bad --at or --step fails before the display opens
+  cameraPreset(run, options.camera);
+  SnapshotShown shown;
   const GlContext gl;
-  writePng(snapshotRow(run, width, height), out_png);
-  return stance;
+  writePng(snapshotRow(run, width, height, options, &shown), out_png);
+  return shown;
 }
 
-std::array<SupportPhase, 2> renderSnapshotsPair(const std::string& free_dir, const std::string& zero_dir,
-                                                const std::string& out_png, int width, int height) {
+std::array<SnapshotShown, 2> renderSnapshotsPair(const std::string& free_dir, const std::string& zero_dir,
+                                                 const std::string& out_png, int width, int height) {
   const Run free_run = loadRun(free_dir);
   const Run zero_run = loadRun(zero_dir);
   requireOutputPath(out_png);
-  const std::array<SupportPhase, 2> stances{snapshotStance(free_run), snapshotStance(zero_run)};
+  std::array<SnapshotShown, 2> shown;
   const GlContext gl;
   const int top = height / 2;
-  writePng(composeColumn({snapshotRow(free_run, width, top), snapshotRow(zero_run, width, height - top)}), out_png);
-  return stances;
+  const SnapshotOptions options;
+  writePng(composeColumn({snapshotRow(free_run, width, top, options, &shown[0]),
+                          snapshotRow(zero_run, width, height - top, options, &shown[1])}),
+           out_png);
+  return shown;
 }
 
 int renderVideo(const std::string& run_dir, const std::string& out_mp4, const VideoOptions& options) {
@@ -442,12 +432,13 @@ int renderVideo(const std::string& run_dir, const std::string& out_mp4, const Vi
   }
   const Run run = loadRun(run_dir);
   requireOutputPath(out_mp4);
-  const CameraView view = videoCamera(run);
+  const CameraView view = cameraPreset(run, options.camera);
   const double dt = options.speed / options.fps;
   const int frames = static_cast<int>(std::floor((run.times.back() - run.times.front()) / dt + 1e-9)) + 1;
   const std::string condition = conditionLabel(run.config);
   const GlContext gl;
   OffscreenRenderer renderer(*run.model, options.width, options.height, options.quality);
+  renderer.setBanner(endingBanner(run.dir, false));
   VideoEncoder encoder(out_mp4, options.width, options.height, options.fps);
   int shown = -1;
   for (int k = 0; k < frames; ++k) {

@@ -55,10 +55,6 @@ struct Run {
 // the missing or malformed file.
 Run loadRun(const std::string& dir);
 
-// The stance the snapshots show: the first left single support of the steady state (steps 3 to
-// N-2), else the first left single support of the run; InputError when there is none.
-SupportPhase snapshotStance(const Run& run);
-
 // An 8-bit RGB image, rows top to bottom.
 struct Image {
   // Size in pixels.
@@ -82,12 +78,6 @@ Image fromBottomUp(const unsigned char* rgb_bottom_up, int width, int height);
 // InputError unless `path` can take a new file: its folder exists, and nothing but a regular file
 // is there already (a device or a folder must not be replaced by the rename from PATH.partial).
 void requireOutputPath(const std::string& path);
-
-// Snapshot camera: from the front-right side, framing the whole body in a portrait tile.
-CameraView snapshotCamera(const Run& run);
-
-// Video camera: from the right side, framing the whole body and some floor in a landscape frame.
-CameraView videoCamera(const Run& run);
 
 // An OpenGL context current on this thread, on a hidden GLFW window; needs an X display (Xvfb
 // when headless). Construct one before, and destroy it after, every OffscreenRenderer.
@@ -139,6 +129,10 @@ class OffscreenRenderer {
   Image renderImage(const std::vector<double>& qpos, const CameraView& view, const std::string& overlay_left,
                     const std::string& overlay_right);
 
+  // A line drawn in red across the bottom of every later image ("" for none): a run that did
+  // not finish says so on every picture of it.
+  void setBanner(const std::string& banner) { banner_ = banner; }
+
   // Image size, pixels.
   int width() const { return width_; }
   int height() const { return height_; }
@@ -146,6 +140,8 @@ class OffscreenRenderer {
  private:
   sim::ModelPtr model_;
   sim::DataPtr data_;
+  // The banner line, or "".
+  std::string banner_;
   mjvScene scene_;
   mjvCamera camera_;
   mjvOption option_;
@@ -190,18 +186,37 @@ struct VideoOptions {
   bool progress = false;
   // Anti-aliasing and shadow map of the frames.
   RenderQuality quality = kVideoQuality;
+  // Camera preset (snapshot_placement.hpp).
+  std::string camera = "side";
 };
 
-// Start, middle and end of the snapshot stance of `run`, drawn side by side into one image of
-// width x height, each labelled with the foot-moment condition, the moment in the stance and the time.
-Image snapshotRow(const Run& run, int width, int height);
+// Where and when snapshots look.
+struct SnapshotOptions {
+  // Times of the poses, s (empty: by `step` or the default stance).
+  std::vector<double> at;
+  // A step whose single support to show (0: the default stance).
+  int step = 0;
+  // Camera preset (snapshot_placement.hpp).
+  std::string camera = "oblique";
+};
 
-// `armswing_render snapshots`: one run's three poses as a PNG of width x height; returns the stance shown.
-SupportPhase renderSnapshots(const std::string& run_dir, const std::string& out_png, int width, int height);
+// What a snapshot image shows: the poses' description and the run's banner ("" if it finished).
+struct SnapshotShown {
+  std::string what, banner;
+};
 
-// `armswing_render snapshots_pair`: two runs' rows (free above zero) as a PNG of width x height;
-// returns the stance shown of each.
-std::array<SupportPhase, 2> renderSnapshotsPair(const std::string& free_dir, const std::string& zero_dir, const std::string& out_png,
+// The poses `options` place (planSnapshots), drawn side by side into one image of width x height,
+// each labelled with the foot-moment condition, the pose and the time; a run that did not finish
+// carries its banner. `shown` (if given) receives what was drawn.
+Image snapshotRow(const Run& run, int width, int height, const SnapshotOptions& options, SnapshotShown* shown = nullptr);
+
+// `armswing_render snapshots`: one run's poses as a PNG of width x height; returns what it shows.
+SnapshotShown renderSnapshots(const std::string& run_dir, const std::string& out_png, int width, int height,
+                              const SnapshotOptions& options);
+
+// `armswing_render snapshots_pair`: two runs' rows (free above zero, each its default stance) as a
+// PNG of width x height; returns what each shows.
+std::array<SnapshotShown, 2> renderSnapshotsPair(const std::string& free_dir, const std::string& zero_dir, const std::string& out_png,
                          int width, int height);
 
 // `armswing_render video`: the whole run as an MP4; returns the number of frames.
