@@ -20,6 +20,7 @@
 #include "experiment/interrupt.hpp"
 #include "experiment/joint_reference.hpp"
 #include "experiment/log_columns.hpp"
+#include "experiment/model_export.hpp"
 #include "experiment/run_walk.hpp"
 #include "experiment/staged_dir.hpp"
 #include "experiment/steady_state_table.hpp"
@@ -56,23 +57,10 @@ int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets
   return s.status == "finished" ? 0 : 1;
 }
 
-// `armswing model`: write the human MJCF. Only body.* keys shape the model; any other --set is
-// refused (ConfigError) rather than ignored.
-int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) {
-  for (const std::string& set : sets) {
-    std::string_view key(set);
-    key.remove_prefix(std::min(key.find_first_not_of(" \t"), key.size()));
-    key = key.substr(0, key.find('='));
-    if (key.starts_with("body.")) continue;
-    std::string body_keys;
-    for (const std::string& name : experiment::configKeyNames())
-      if (name.starts_with("body.")) body_keys += " " + name;
-    throw experiment::ConfigError("--set '" + set + "': key '" + std::string(key) +
-                                  "' does not shape the model; `model` takes only body.* keys:" + body_keys);
-  }
-  const experiment::Config config = experiment::loadConfig("", sets);
-  const model::HumanModel human = model::buildHumanModel(config.body);
-  sim::loadModelFromString(human.mjcf);  // MuJoCo must accept it before it is written
+// `armswing model`: write the human MJCF (with a run's poses as keyframes when asked), whole or not at all.
+int cmdModel(const std::vector<std::string>& sets, const std::string& out_path, const std::string& keyframes_run,
+             const std::vector<double>& at) {
+  const experiment::ModelExport model = experiment::exportModel(sets, keyframes_run, at);
   // The error for a failed write of out_path, with the system's reason `err` (an errno value).
   const auto cannotWrite = [&out_path](int err) {
     return std::runtime_error("cannot write '" + out_path + "': " + std::strerror(err));
@@ -80,7 +68,7 @@ int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) 
   const std::string tmp = out_path + ".partial";
   {
     std::ofstream f(tmp);
-    f << human.mjcf;
+    f << model.mjcf;
     if (!f) {
       const int err = errno;
       std::remove(tmp.c_str());
@@ -88,9 +76,7 @@ int cmdModel(const std::vector<std::string>& sets, const std::string& out_path) 
     }
   }
   if (std::rename(tmp.c_str(), out_path.c_str()) != 0) throw cannotWrite(errno);
-  std::printf("%s: %s %.2f m %.1f kg, %zu actuated joints\n", out_path.c_str(),
-              std::string(model::toString(config.body.sex)).c_str(), config.body.height_m, config.body.mass_kg,
-              human.joints.size());
+  std::printf("%s: %s\n", out_path.c_str(), model.description.c_str());
   return 0;
 }
 
@@ -385,7 +371,8 @@ int cmdStudy(experiment::StudyRequest request, const std::vector<std::string>& g
 
 // Every option of every subcommand, and the subcommands themselves once defined.
 struct CommandLine {
-  std::string config_path, out_dir = "runs/walk", model_out = "human.xml";
+  std::string config_path, out_dir = "runs/walk", model_out = "human.xml", keyframes_run;
+  std::vector<double> keyframe_times;
   std::vector<std::string> sets;
   bool force = false;
   std::string reproduce_out = "runs/reproduce", config_dir = ARMSWING_CONFIG_DIR;
@@ -422,6 +409,9 @@ void addRunCommands(CLI::App& app, CommandLine& c, const std::string& keys_help)
   c.model = app.add_subcommand("model", "Write the human model as MJCF (loads in mujoco-simulate)");
   c.model->add_option("--set", c.sets, "Override a body key: body.height=1.8, body.mass=80, body.sex=female");
   c.model->add_option("--out", c.model_out, "MJCF file to write")->capture_default_str();
+  c.model->add_option("--keyframes", c.keyframes_run, "A run directory: its body, and its poses at --at as keyframes")
+      ->check(CLI::ExistingDirectory);
+  c.model->add_option("--at", c.keyframe_times, "Keyframe times, s, e.g. --at 4.2,4.5 (with --keyframes)")->delimiter(',');
 
   c.reproduce = app.add_subcommand("reproduce", "The paper's four walks (static, dynamic × foot moment free, zero) "
                                                 "and its claims: comparison.json. Exits 1 if any claim fails or any "
@@ -542,7 +532,7 @@ int main(int argc, char** argv) {
 
   return armswing::cli::runCommand("armswing", [&] {
     if (*c.walk) return cmdWalk(c.config_path, c.sets, c.out_dir, c.force);
-    if (*c.model) return cmdModel(c.sets, c.model_out);
+    if (*c.model) return cmdModel(c.sets, c.model_out, c.keyframes_run, c.keyframe_times);
     if (*c.reproduce) return cmdReproduce(c.config_dir, c.reproduce_out, c.jobs, !c.no_report);
     if (*c.report) return cmdReport(c.report_dir, !c.report_no_video);
     if (*c.sweep) return cmdSweep(c.config_path, c.sets, c.vary, c.sweep_out, c.jobs);
