@@ -7,6 +7,7 @@
 #include "experiment/config.hpp"
 #include "sim/mujoco_support.hpp"
 #include "viz/errors.hpp"
+#include "viz/replay.hpp"
 #include "viz/viewer.hpp"
 
 using namespace armswing;
@@ -36,12 +37,16 @@ int main(int argc, char** argv) {
   CLI::App app{"armswing view: one walk live in a window (MuJoCo's renderer), simulated in real time. Switch the "
                "stance foot's vertical moment between free and zero mid-walk and watch the arms.\n"
                "Headless: xvfb-run -a -s \"-screen 0 1920x1080x24\" armswing_view --screenshot walk.png --at 5"};
-  std::string config_path;
+  std::string config_path, replay_dir;
   std::vector<std::string> sets, shots, presses;
   std::vector<double> at;
   viz::ViewerOptions options;
   app.add_option("--config", config_path, "YAML config file (e.g. configs/dynamic.yaml; default: built-in defaults)");
   app.add_option("--set", sets, "Override a config key: key=value (repeatable)");
+  app.add_option("--replay", replay_dir, "Play a run directory back (qpos.csv, timeseries.csv) instead of walking live")
+      ->check(CLI::ExistingDirectory)
+      ->excludes("--config")
+      ->excludes("--set");
   app.add_option("--width", options.width, "Window width, screen pixels")->capture_default_str()->check(CLI::Range(480, 8192));
   app.add_option("--height", options.height, "Window height, screen pixels")
       ->capture_default_str()
@@ -55,7 +60,7 @@ int main(int argc, char** argv) {
                                                  "screenshot is still to be taken")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  app.footer("\n" + viz::viewerKeysHelp() + "\nPlots: the stance foot's vertical moment m_z (measured, and as the "
+  app.footer("\n" + viz::viewerKeysHelp() + "\n" + viz::replayKeysHelp() + "\nPlots: the stance foot's vertical moment m_z (measured, and as the "
              "controller predicts it; in double support the more loaded foot) and both shoulder flexion angles, "
              "against simulation time.\nExit status: 0 ok, 1 no display / OpenGL / screenshot timeout, 2 bad input, 3 internal "
              "error (a bug).");
@@ -68,6 +73,8 @@ int main(int argc, char** argv) {
                             " screenshots, " + std::to_string(at.size()) + " times)");
     }
     for (size_t i = 0; i < shots.size(); ++i) options.screenshots.push_back({shots[i], at[i]});
+    if (!replay_dir.empty() && !presses.empty()) throw viz::InputError("--press is for a live walk, not --replay");
+    if (!replay_dir.empty()) return viz::runReplay(replay_dir, options);
     for (const std::string& p : presses) options.keys.push_back(parsePress(p));
     const experiment::Config config = experiment::loadConfig(config_path, sets);
     return viz::runViewer(config, options);

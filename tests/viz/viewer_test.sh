@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Viz.Viewer: armswing view (armswing_view) walks live in a real GLFW window under Xvfb + Mesa.
+# Viz.Viewer: armswing view (armswing_view) walks live in a real GLFW window under Xvfb + Mesa,
+# and plays a run directory back (--replay).
 # Two screenshots of one walk, taken at two simulation times with a scripted key press between
 # them, must show the walking human (PNG of the window's size, well above a blank image's size,
 # pixel variance) and must differ; the key press must be acted on. A missing config file is bad
@@ -83,5 +84,15 @@ env -u DISPLAY "$view" --config "$source_dir/configs/dynamic.yaml" 2>"$tmp/err.t
 (( status == 1 )) || fail "no display: exit status $status, expected 1"
 grep -q "no display" "$tmp/err.txt" && grep -q "xvfb-run" "$tmp/err.txt" ||
   fail "no display: unclear message: $(cat "$tmp/err.txt")"
+
+# Replay: a run directory played back, screenshots at chosen times of it (the replay jumps there),
+# two different poses; --replay with --config is bad input.
+"$armswing" walk --config "$source_dir/configs/dynamic.yaml" --set gait.steps=4 --out "$tmp/run" >/dev/null
+out=$(xrun "$armswing" view --replay "$tmp/run" --screenshot "$tmp/r1.png" --at 2.3 --screenshot "$tmp/r2.png" --at 3.4)
+grep -q "r2.png: 1280x720 at t = 3.400 s of the replay" <<<"$out" || fail "replay screenshots: $out"
+cmp -s "$tmp/r1.png" "$tmp/r2.png" && fail "replay: the two poses look the same"
+status=0
+"$view" --replay "$tmp/run" --config "$source_dir/configs/dynamic.yaml" 2>"$tmp/err.txt" >/dev/null || status=$?
+(( status == 2 )) || fail "--replay with --config: exit status $status, expected 2"
 
 echo "Viz.Viewer: screenshots $(stat -c %s "$tmp/a.png") and $(stat -c %s "$tmp/b.png") bytes, mean grey difference $diff"
