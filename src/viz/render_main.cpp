@@ -24,6 +24,17 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 // `dir/name`, the default output beside a run's files.
 std::string inRunDir(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
 
+// snapshots' --at, --step and --camera.
+void addPlacementOptions(CLI::App& snap, viz::SnapshotOptions& options) {
+  snap.add_option("--at", options.at, "Times of the poses, s, e.g. --at 4.2,4.5,4.8 (one tile each)")->delimiter(',');
+  snap.add_option("--step", options.step, "Show this step's single support (start, middle, end)")
+      ->check(CLI::PositiveNumber)
+      ->excludes("--at");
+  snap.add_option("--camera", options.camera, "Camera: oblique, side, front, top or follow")
+      ->capture_default_str()
+      ->check(CLI::IsMember(viz::cameraPresetNames()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -41,19 +52,12 @@ int main(int argc, char** argv) {
 
   CLI::App* snap = app.add_subcommand("snapshots", "Poses side by side as a PNG: by default the start, middle and end "
                                                    "of a left stance from the middle of the steady state; --at or "
-                                                   "--step place them. A run that did not finish carries a red banner");
+                                                   "--step place them. A run that did not finish carries a banner");
   snap->add_option("RUN_DIR", run_dir, "Run directory written by armswing walk")->required();
   snap->add_option("--out", out, "PNG to write (default: RUN_DIR/snapshots.png)");
   snap->add_option("--width", width, "Image width, pixels")->capture_default_str()->check(CLI::Range(48, 8192));
   snap->add_option("--height", height, "Image height, pixels")->capture_default_str()->check(CLI::Range(16, 8192));
-  snap->add_option("--at", snap_options.at, "Times of the poses, s, e.g. --at 4.2,4.5,4.8 (one tile each)")
-      ->delimiter(',');
-  snap->add_option("--step", snap_options.step, "Show this step's single support (start, middle, end)")
-      ->check(CLI::PositiveNumber)
-      ->excludes("--at");
-  snap->add_option("--camera", snap_options.camera, "Camera: oblique, side, front, top or follow")
-      ->capture_default_str()
-      ->check(CLI::IsMember(viz::cameraPresetNames()));
+  addPlacementOptions(*snap, snap_options);
 
   CLI::App* pair = app.add_subcommand("snapshots_pair", "The three poses of two runs, free foot moment above zero "
                                                         "(the paper's Figs. 6 and 7), as one PNG");
@@ -66,7 +70,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(32, 8192));
 
   CLI::App* video = app.add_subcommand("video", "The whole run as an H.264 MP4, the camera following the pelvis; a run "
-                                               "that did not finish carries a red banner");
+                                               "that did not finish carries a banner");
   video->add_option("RUN_DIR", run_dir, "Run directory written by armswing walk")->required();
   video->add_option("--out", out, "MP4 to write (default: RUN_DIR/video.mp4)");
   video->add_option("--width", video_width, "Frame width, pixels (even)")->capture_default_str()->check(CLI::Range(16, 8192));
