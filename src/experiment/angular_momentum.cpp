@@ -60,6 +60,7 @@ void AngularMomentumProbe::measure(const robot::RobotView& robot, AngularMomentu
   const Eigen::Map<const Eigen::Vector3d> p_W_com(d->subtree_com);  // the world body's subtree: the whole body
 
   out = AngularMomentumZ{};
+  out.v_W_com = v_W_com;
   for (int b = 1; b < m->nbody; ++b) {
     if (group_[b] < 0) continue;
     const Eigen::Map<const Eigen::Vector3d> p_W_b(d->xipos + 3 * b);

@@ -37,6 +37,8 @@ struct AngularMomentumZ {
   double h_z_total = 0.0;
   // Σ over the bodies of |h_z,b|: the segments' momenta before they cancel.
   double h_z_abs_segments = 0.0;
+  // The whole-body COM velocity (linear momentum over mass) the budget is taken relative to, W, m/s.
+  Eigen::Vector3d v_W_com = Eigen::Vector3d::Zero();
 };
 
 // The group of a body named `name`, or −1 when the name is in no group (see the .cpp's table).

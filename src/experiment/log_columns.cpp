@@ -152,6 +152,14 @@ const std::array kColumns = {
     LogColumn{"force_y_l", "N", "left foot's horizontal ground force, measured, W y", 3, [](R r) { return r.wrench_meas[0].f_W.y(); }},
     LogColumn{"force_x_r", "N", "right foot's horizontal ground force, measured, W x", 3, [](R r) { return r.wrench_meas[1].f_W.x(); }},
     LogColumn{"force_y_r", "N", "right foot's horizontal ground force, measured, W y", 3, [](R r) { return r.wrench_meas[1].f_W.y(); }},
+    LogColumn{"com_vx", "m/s", "whole-body COM velocity, W x", 5, [](R r) { return r.h_z.v_W_com.x(); }},
+    LogColumn{"com_vy", "m/s", "whole-body COM velocity, W y", 5, [](R r) { return r.h_z.v_W_com.y(); }},
+    LogColumn{"hand_l_x", "m", "left hand's centre of mass, W x", 5, [](R r) { return r.p_W_hand[0].x(); }},
+    LogColumn{"hand_l_y", "m", "left hand's centre of mass, W y", 5, [](R r) { return r.p_W_hand[0].y(); }},
+    LogColumn{"hand_l_z", "m", "left hand's centre of mass, W z", 5, [](R r) { return r.p_W_hand[0].z(); }},
+    LogColumn{"hand_r_x", "m", "right hand's centre of mass, W x", 5, [](R r) { return r.p_W_hand[1].x(); }},
+    LogColumn{"hand_r_y", "m", "right hand's centre of mass, W y", 5, [](R r) { return r.p_W_hand[1].y(); }},
+    LogColumn{"hand_r_z", "m", "right hand's centre of mass, W z", 5, [](R r) { return r.p_W_hand[1].z(); }},
 };
 
 }  // namespace

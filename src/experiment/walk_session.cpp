@@ -67,6 +67,8 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
   foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
+  hand_body_ = {mj_name2id(m, mjOBJ_BODY, names::kHandL), mj_name2id(m, mjOBJ_BODY, names::kHandR)};
+  if (hand_body_[0] < 0 || hand_body_[1] < 0) throw sim::MujocoError("the model has no hand_l / hand_r body");
   angle_probe_ = BodyAngleProbe(m);
   momentum_probe_ = AngularMomentumProbe(m);
 }
@@ -162,6 +164,7 @@ SessionStatus WalkSession::tick() {
     r.shoulder_flex[f] = d->qpos[qadr_shoulder_[f]];
     r.hip_flex[f] = d->qpos[qadr_hip_[f]];
     r.wrench_pred[f] = res.wrench_pred[f];
+    r.p_W_hand[f] = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * hand_body_[f]);
   }
   r.z_W_pelvis = d->qpos[2];
   angle_probe_.measure(*robot_, r.angles);

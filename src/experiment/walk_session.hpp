@@ -43,6 +43,8 @@ struct TickRecord {
   std::array<double, 2> yaw_foot{0.0, 0.0};
   // Pelvis (hip-joint midpoint) height, m.
   double z_W_pelvis = 0.0;
+  // Each hand's centre of mass [left, right], m.
+  std::array<Eigen::Vector3d, 2> p_W_hand{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   // Shoulder and hip flexion [left, right], rad, forward positive.
   std::array<double, 2> shoulder_flex{0.0, 0.0}, hip_flex{0.0, 0.0};
   // Knee, ankle, foot pitch, shoulder abduction and rotation, elbow, pelvis and chest yaw, rad
@@ -146,7 +148,7 @@ class WalkSession {
   int push_body_ = -1;
   Eigen::Vector3d f_W_push_ = Eigen::Vector3d::Zero();
   std::array<int, 2> qadr_shoulder_{}, qadr_hip_{};
-  std::array<int, 2> foot_body_{};
+  std::array<int, 2> foot_body_{}, hand_body_{};
   // The joints and bodies of TickRecord::angles.
   BodyAngleProbe angle_probe_;
   // The bodies of TickRecord::h_z.

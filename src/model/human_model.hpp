@@ -50,6 +50,9 @@ inline constexpr const char* kTorso = "torso";
 inline constexpr const char* kHead = "head";
 inline constexpr const char* kFootL = "foot_l";
 inline constexpr const char* kFootR = "foot_r";
+// The hands.
+inline constexpr const char* kHandL = "hand_l";
+inline constexpr const char* kHandR = "hand_r";
 // Sites at the centre of each sole (bottom face of the foot box), x forward, z up in the foot frame.
 inline constexpr const char* kSoleSiteL = "sole_l";
 inline constexpr const char* kSoleSiteR = "sole_r";

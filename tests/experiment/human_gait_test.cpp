@@ -116,6 +116,17 @@ TEST(HumanGait, WalksTwentyStepsHeelToToeAtTheAskedSpeed) {
     }
     EXPECT_GE(strikes, 9);
   }
+  // com_vx/vy are the COM's velocity (central differences of com_x/y agree to 1 cm/s); the
+  // hands hang beside the COM, the left one on the left.
+  for (size_t i = first + 1; i < last; i += 7) {
+    const double dt = num("time", i + 1) - num("time", i - 1);
+    EXPECT_NEAR(num("com_vx", i), (num("com_x", i + 1) - num("com_x", i - 1)) / dt, 0.01) << "t = " << c["time"][i];
+    EXPECT_NEAR(num("com_vy", i), (num("com_y", i + 1) - num("com_y", i - 1)) / dt, 0.01) << "t = " << c["time"][i];
+    EXPECT_GT(num("hand_l_y", i), num("com_y", i) + 0.1);
+    EXPECT_LT(num("hand_r_y", i), num("com_y", i) - 0.1);
+    EXPECT_NEAR(num("hand_l_x", i), num("com_x", i), 0.5);
+    EXPECT_LT(num("hand_r_z", i), num("com_z", i));
+  }
   // torques.csv: one row per timeseries row, time and the 26 actuators.
   auto tq = readColumns(out / "torques.csv");
   EXPECT_EQ(tq.size(), 27u);
