@@ -1,18 +1,20 @@
-// The control tick (state in, torques out: robot view update + all priority levels) on the
-// default human, in double and single support, with flat soles and with heel or toe line
-// contacts (the general contact path and a mixed pair), beside one mj_step of the same model,
-// and the real-time factor of a whole walk. Run: build/armswing_bench
+// The control tick (state in, torques out: the robot view taking the world's mj_step1 results +
+// all priority levels) on the default human, in double and single support, with flat soles and
+// with heel or toe line contacts (the general contact path and a mixed pair), beside one mj_step
+// of the same model, and the real-time factor of a whole walk. Run: build/armswing_bench
 #include <benchmark/benchmark.h>
 
 #include "experiment/config.hpp"
 #include "experiment/walk_session.hpp"
 #include "experiment/walk_tasks.hpp"
+#include "sim/mujoco_support.hpp"
 
 namespace {
 
 using armswing::experiment::Config;
 using armswing::experiment::SessionStatus;
 using armswing::experiment::WalkSession;
+namespace sim = armswing::sim;
 
 Config presetConfig(const char* name, const char* foot_moment) {
   return armswing::experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/" + name + ".yaml",
@@ -33,7 +35,11 @@ enum class Feet { AsWalked, StanceToeLine, HeelLineAndFlat };
 
 void controlTick(benchmark::State& state, double t, const char* foot_moment, Feet feet = Feet::AsWalked) {
   auto s = sessionAt(t, foot_moment);
-  const mjData* d = s->world().data();
+  // The walk's tick reads the world's data between the step's halves: a copy after mj_step1.
+  const mjModel* m = s->world().model();
+  const sim::DataPtr step1{mj_copyData(nullptr, m, s->world().data())};
+  mj_step1(m, step1.get());
+  const mjData* d = step1.get();
   auto& robot = const_cast<armswing::robot::RobotView&>(s->robot());
   armswing::wbc::TaskReference ref = s->reference();
   const armswing::experiment::WalkFrames frames = armswing::experiment::walkFrames(s->world().model());
@@ -44,7 +50,7 @@ void controlTick(benchmark::State& state, double t, const char* foot_moment, Fee
     if (feet == Feet::HeelLineAndFlat && foot == 0) ref.contacts[foot] = {ContactType::Line5, frames.heel_site[foot]};
   }
   for (auto _ : state) {
-    robot.update(d->qpos, d->qvel);
+    robot.updateFromStep(d);
     benchmark::DoNotOptimize(s->controller().compute(ref).tau.data());
   }
 }

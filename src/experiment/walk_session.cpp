@@ -132,13 +132,19 @@ SessionStatus WalkSession::tick() {
   mjData* d = world_->data();
   const double t = d->time;
   sim_time_ = t;
-  robot_->update(d->qpos, d->qvel);
   if (!Eigen::Map<const Eigen::VectorXd>(d->qpos, world_->model()->nq).allFinite() ||
       !Eigen::Map<const Eigen::VectorXd>(d->qvel, world_->model()->nv).allFinite()) {
     status_ = SessionStatus::Failed;
     reason_ = "non-finite state at t = " + std::to_string(t) + " s";
     return status_;
   }
+  // The physics step's first half computes the kinematics, COM, mass matrix and its factor for
+  // this state; the controller's view takes them from there instead of computing them again.
+  if (!world_->beginStep(reason_)) {
+    status_ = SessionStatus::Failed;
+    return status_;
+  }
+  robot_->updateFromStep(d);
 
   fillReference(t);
   const wbc::ControlResult& res = controller_->compute(ref_);
@@ -175,7 +181,7 @@ SessionStatus WalkSession::tick() {
     r.f_W_push = pushing ? f_W_push_ : Eigen::Vector3d::Zero();
     Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * push_body_) = r.f_W_push;
   }
-  if (!world_->step(res.tau, reason_)) {
+  if (!world_->finishStep(res.tau, reason_)) {
     status_ = SessionStatus::Failed;
     return status_;
   }

@@ -49,6 +49,41 @@ void RobotView::update(const mjtNum* qpos, const mjtNum* qvel) {
   mj_factorM(m_, d_);
   mj_comVel(m_, d_);
   mj_rne(m_, d_, 0, d_->qfrc_bias);
+  finishUpdate();
+}
+
+void RobotView::updateFromStep(const mjData* d) {
+  const mjModel* m = m_;
+  // mj_fwdPosition: mj_kinematics, mj_comPos, mj_crb, mj_factorM.
+  mju_copy(d_->qpos, d->qpos, m->nq);
+  mju_copy(d_->xpos, d->xpos, 3 * m->nbody);
+  mju_copy(d_->xquat, d->xquat, 4 * m->nbody);
+  mju_copy(d_->xmat, d->xmat, 9 * m->nbody);
+  mju_copy(d_->xipos, d->xipos, 3 * m->nbody);
+  mju_copy(d_->ximat, d->ximat, 9 * m->nbody);
+  mju_copy(d_->xanchor, d->xanchor, 3 * m->njnt);
+  mju_copy(d_->xaxis, d->xaxis, 3 * m->njnt);
+  mju_copy(d_->geom_xpos, d->geom_xpos, 3 * m->ngeom);
+  mju_copy(d_->geom_xmat, d->geom_xmat, 9 * m->ngeom);
+  mju_copy(d_->site_xpos, d->site_xpos, 3 * m->nsite);
+  mju_copy(d_->site_xmat, d->site_xmat, 9 * m->nsite);
+  mju_copy(d_->subtree_com, d->subtree_com, 3 * m->nbody);
+  mju_copy(d_->cinert, d->cinert, 10 * m->nbody);
+  mju_copy(d_->cdof, d->cdof, 6 * m->nv);
+  mju_copy(d_->crb, d->crb, 10 * m->nbody);
+  mju_copy(d_->qM, d->qM, m->nM);
+  mju_copy(d_->qLD, d->qLD, m->nM);
+  mju_copy(d_->qLDiagInv, d->qLDiagInv, m->nv);
+  mju_copy(d_->qLDiagSqrtInv, d->qLDiagSqrtInv, m->nv);
+  // mj_fwdVelocity: mj_comVel, mj_rne (qfrc_bias).
+  mju_copy(d_->qvel, d->qvel, m->nv);
+  mju_copy(d_->cvel, d->cvel, 6 * m->nbody);
+  mju_copy(d_->cdof_dot, d->cdof_dot, 6 * m->nv);
+  mju_copy(d_->qfrc_bias, d->qfrc_bias, m->nv);
+  finishUpdate();
+}
+
+void RobotView::finishUpdate() {
   // Body accelerations at q̈ = 0 (cacc), for the J̇q̇ queries; no contacts live in this data.
   mju_zero(d_->qacc, m_->nv);
   mj_rnePostConstraint(m_, d_);

@@ -32,6 +32,11 @@ class RobotView {
 
   // Recomputes everything for the state qpos (nq), qvel (nv). Allocation-free.
   void update(const mjtNum* qpos, const mjtNum* qvel);
+  // The same state and quantities taken from `d`, data of the view's model after mj_step1 (or
+  // mj_forward): its kinematics, COM, qM, qM's factor and qfrc_bias are copied, not recomputed;
+  // only the J̇q̇ accelerations (q̈ = 0, no contact forces) and the dense A are formed here. Every
+  // query then answers exactly as after update(d->qpos, d->qvel). Allocation-free.
+  void updateFromStep(const mjData* d);
 
   // Number of generalized velocities n (6 floating-base + actuated).
   int nv() const { return m_->nv; }
@@ -88,6 +93,9 @@ class RobotView {
   double totalMass() const { return total_mass_; }
 
  private:
+  // From the workspace's kinematics, COM, factored qM and qfrc_bias: the body accelerations at
+  // q̈ = 0 (J̇q̇ queries), the dense A, the bias and q̇ copies.
+  void finishUpdate();
   // Point acceleration bias (q̈ = 0, gravity removed) of an object, [lin; ang], W.
   Eigen::Matrix<double, 6, 1> objectBiasAcceleration(int objtype, int objid) const;
 

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "model/human_model.hpp"
 
@@ -66,20 +67,36 @@ World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(mod
   mj_forward(m, data_.get());
 }
 
-bool World::step(const Eigen::VectorXd& tau, std::string& error) {
+bool World::runChecked(void (*stage)(const mjModel*, mjData*), std::string& error) {
   mjData* d = data_.get();
-  for (int i = 0; i < model_->nu; ++i) d->ctrl[i] = tau[i];
   const double t = d->time;
-  const int bad_before = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number +
-                         d->warning[mjWARN_BADQVEL].number + d->warning[mjWARN_BADCTRL].number;
-  mj_step(model_.get(), d);
-  const int bad_after = d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number +
-                        d->warning[mjWARN_BADQVEL].number + d->warning[mjWARN_BADCTRL].number;
-  if (bad_after != bad_before) {
+  const auto bad = [d] {
+    return d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQPOS].number + d->warning[mjWARN_BADQVEL].number +
+           d->warning[mjWARN_BADCTRL].number;
+  };
+  const int bad_before = bad();
+  stage(model_.get(), d);
+  if (bad() != bad_before) {
     error = "MuJoCo found the state unstable (bad qpos/qvel/qacc/ctrl) at t = " + std::to_string(t) + " s";
     return false;
   }
   return true;
+}
+
+bool World::step(const Eigen::VectorXd& tau, std::string& error) {
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = tau[i];
+  return runChecked(mj_step, error);
+}
+
+bool World::beginStep(std::string& error) {
+  // The split step integrates with Euler whatever the option says; the model asks for Euler.
+  if (model_->opt.integrator != mjINT_EULER) throw std::logic_error("World::beginStep: the model's integrator is not Euler");
+  return runChecked(mj_step1, error);
+}
+
+bool World::finishStep(const Eigen::VectorXd& tau, std::string& error) {
+  for (int i = 0; i < model_->nu; ++i) data_->ctrl[i] = tau[i];
+  return runChecked(mj_step2, error);
 }
 
 std::array<FootWrench, 2> World::measureFeet() const {

@@ -56,9 +56,18 @@ class World {
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
 
-  // Applies joint torques (k, N·m) and advances one timestep. Returns false, with the reason in
-  // `error`, if MuJoCo found the state unstable (it then resets its data, so the run must end).
+  // Applies joint torques (k, N·m) and advances one timestep (mj_step). Returns false, with the
+  // reason in `error`, if MuJoCo found the state unstable (it then resets its data, so the run
+  // must end).
   bool step(const Eigen::VectorXd& tau, std::string& error);
+  // First half of the same step (mj_step1): everything that depends on the state alone (kinematics,
+  // COM, qM and its factor, bias forces, contacts), which a controller may read before it chooses
+  // the torques. Returns false, with the reason in `error`, as step() does.
+  bool beginStep(std::string& error);
+  // Second half (mj_step2): applies joint torques (k, N·m), solves the contacts and integrates.
+  // beginStep() then finishStep() is mj_step with the Euler integrator (the model's). Returns
+  // false, with the reason in `error`, as step() does.
+  bool finishStep(const Eigen::VectorXd& tau, std::string& error);
 
   // Measured ground wrench on [left, right] foot from the current contacts.
   std::array<FootWrench, 2> measureFeet() const;
@@ -75,6 +84,10 @@ class World {
   const std::array<int, 2>& footGeoms() const { return foot_geom_; }
 
  private:
+  // Runs one MuJoCo stage function and reports whether it raised a bad qpos/qvel/qacc/ctrl warning
+  // (false, with the reason in `error`).
+  bool runChecked(void (*stage)(const mjModel*, mjData*), std::string& error);
+
   ModelPtr model_;
   DataPtr data_;
   std::array<int, 2> sole_site_{}, foot_geom_{};

@@ -1,6 +1,7 @@
-// The control tick (robot view update + controller, every support mode and foot-moment policy,
-// and every contact type alone and in mixed pairs) and the measures a tick records (body angles,
-// the angular-momentum budget) allocate nothing: a counting global operator new watches them.
+// The control tick (robot view update, or the view taking mj_step1's results, + controller,
+// every support mode and foot-moment policy, and every contact type alone and in mixed pairs) and
+// the measures a tick records (body angles, the angular-momentum budget) allocate nothing: a
+// counting global operator new watches them.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -36,12 +37,20 @@ TEST(TickAllocation, ControlTickAllocatesNothing) {
         std::string(ARMSWING_SOURCE_DIR) + "/configs/dynamic.yaml", {std::string("control.foot_moment=") + mode}));
     auto& robot = const_cast<robot::RobotView&>(session.robot());
     const mjData* d = session.world().data();
+    // A scratch copy of the world's data for mj_step1 (the walk's own tick steps the world).
+    const sim::DataPtr scratch{mj_makeData(session.world().model())};
+    mjData* step1 = scratch.get();
     int ticks_by_support[3] = {0, 0, 0};
     while (session.tick() == SessionStatus::Running && session.record().time < 3.5) {
       if (session.record().time < 1.9) continue;
-      // Re-run the tick on the same state and count allocations.
+      // Re-run the tick on the same state (both ways of updating the view) and count allocations.
       const long before = g_allocations.load();
       robot.update(d->qpos, d->qvel);
+      session.controller().compute(session.reference());
+      mju_copy(step1->qpos, d->qpos, session.world().model()->nq);
+      mju_copy(step1->qvel, d->qvel, session.world().model()->nv);
+      mj_step1(session.world().model(), step1);
+      robot.updateFromStep(step1);
       const wbc::ControlResult& res = session.controller().compute(session.reference());
       const long after = g_allocations.load();
       ASSERT_EQ(res.status, wbc::ControlStatus::Ok);
