@@ -13,8 +13,9 @@ namespace armswing::experiment {
 
 namespace {
 
-// Dry-run passes that refine the planned ZMP: flat feet take all of them.
-constexpr int kZmpCorrectionIterations = 3;
+// Dry-run passes that refine the planned ZMP: flat feet take all of them (four with the coarse dry
+// run: its fourth pass brings the dynamic preset's CoP error below that of three passes tick by tick).
+constexpr int kZmpCorrectionIterations = 4;
 // Rolling feet take more passes: each correction is bounded, so they converge more slowly, and a
 // plan that only just fits the support polygon still falls at 1.2 m/s.
 constexpr int kRollingZmpCorrectionIterations = 8;
@@ -68,81 +69,146 @@ void plasticImpact(const robot::RobotView& robot, const wbc::ContactSet& contact
   v_W -= AinvJcT * impulse;
 }
 
-// Runs the controller along `plan` on its own model (ideal contacts, state integrated from
-// qpos0 at rest). Returns, every plan_dt, predicted whole-body CoP − reference ZMP (W, m), and
-// fills `check` (a run that stops early has an infinite CoP error).
-std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qpos0, const DryRunRig& rig,
-                                    PlanCheck& check) {
-  const mjModel* m = rig.m;
-  std::vector<double> q(qpos0, qpos0 + m->nq), v(m->nv, 0.0);
-  Eigen::VectorXd qdd(m->nv);
-  gait::ContactSchedule contacts_before;
-  const double dt = rig.timestep_s, plan_dt = plan.params().plan_dt;
-  std::vector<Eigen::Vector2d> error;
-  check = PlanCheck{};
-  double error_max = 0.0;
-  const int ticks = static_cast<int>(std::ceil(plan.duration() / dt));
-  for (int i = 0; i <= ticks; ++i) {
-    const double t = i * dt;
-    rig.robot.update(q.data(), v.data());
-    const gait::GaitSample& sample = rig.fill(plan, t);
-    // Rolling feet: a sole that lands or comes down flat stops in a plastic impact.
-    if (plan.params().foot_roll && i > 0 && sample.contacts != contacts_before) {
-      plasticImpact(rig.robot, rig.reference.contacts, v);
-      rig.robot.update(q.data(), v.data());
+// One controller evaluation of a dry run: the predicted whole-body CoP against the reference ZMP.
+class DryRunEvaluator {
+ public:
+  DryRunEvaluator(const gait::GaitPlan& plan, const DryRunRig& rig, PlanCheck& check)
+      : plan_(plan), rig_(rig), check_(check) {}
+
+  // q̈ (n) of the controller at the state (q, v) and time t (s) into `qdd`; false, with
+  // check.failure set, if the controller failed. Rolling feet: a sole that lands or comes down
+  // flat first stops in a plastic impact (v changes). Every plan_dt the predicted CoP is sampled.
+  bool operator()(const std::vector<double>& q, std::vector<double>& v, double t, Eigen::VectorXd& qdd) {
+    rig_.robot.update(q.data(), v.data());
+    const gait::GaitSample& sample = rig_.fill(plan_, t);
+    if (plan_.params().foot_roll && !first_ && sample.contacts != contacts_before_) {
+      plasticImpact(rig_.robot, rig_.reference.contacts, v);
+      rig_.robot.update(q.data(), v.data());
     }
-    contacts_before = sample.contacts;
-    const wbc::ControlResult& res = rig.controller.compute(rig.reference);
+    first_ = false;
+    contacts_before_ = sample.contacts;
+    const wbc::ControlResult& res = rig_.controller.compute(rig_.reference);
     if (res.status != wbc::ControlStatus::Ok) {
-      check.failure = std::string(controlStatusText(res.status)) + " at t = " + std::to_string(t) + " s";
-      return error;
+      check_.failure = std::string(controlStatusText(res.status)) + " at t = " + std::to_string(t) + " s";
+      return false;
     }
-    // Sample the predicted whole-body CoP every plan_dt, and how far it lies outside the soles
-    // that the schedule puts on the ground.
-    if (static_cast<double>(error.size()) * plan_dt <= t + 1e-9) {
-      Eigen::Vector3d f = Eigen::Vector3d::Zero(), mo = Eigen::Vector3d::Zero();
-      std::vector<Eigen::Vector2d> corners;
-      for (int foot = 0; foot < 2; ++foot) {
-        const int site = rig.sole_sites[foot];
-        const Eigen::Vector3d p = rig.robot.p_W_site(site);
-        const Eigen::Vector3d fi = res.wrench_pred[foot].head<3>();
-        f += fi;
-        mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
-        const gait::FootPhase phase = sample.contacts.foot[foot];
-        if (phase == gait::FootPhase::None) continue;
-        // The flat sole's corners; on a heel or toe edge that edge's two ends, where the pitched
-        // sole touches the floor.
-        const Eigen::Matrix3d R = rig.robot.R_W_site(site);
-        if (phase == gait::FootPhase::Flat) {
-          const std::vector<Eigen::Vector2d> c =
-              gait::soleCorners(p.head<2>(), R.col(0).head<2>(), rig.foot_length_m, rig.foot_width_m);
-          corners.insert(corners.end(), c.begin(), c.end());
-        } else {
-          const double toward = phase == gait::FootPhase::Toe ? 0.5 : -0.5;
-          const Eigen::Vector3d edge = p + toward * rig.foot_length_m * R.col(0);
-          for (double side : {0.5, -0.5}) corners.push_back((edge + side * rig.foot_width_m * R.col(1)).head<2>());
-        }
-      }
-      const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
-      error.push_back(cop - sample.p_W_zmp);
-      // A CoP that is not finite (no vertical load) is infinitely wrong, not silently skipped.
-      const double inf = std::numeric_limits<double>::infinity();
-      error_max = cop.allFinite() ? std::max(error_max, error.back().norm()) : inf;
-      const double outside = cop.allFinite() ? gait::distanceOutsideHull(cop, corners) : inf;
-      if (outside > check.cop_outside_max_m) {
-        check.cop_outside_max_m = outside;
-        check.t_outside_max = t;
-        check.contacts_at_max = sample.contacts;
-        check.step_at_max = sample.step_index;
-      }
-    }
-    rig.controller.predictAcceleration(rig.reference.contacts, res.tau, qdd);
-    for (int j = 0; j < m->nv; ++j) v[j] += dt * qdd[j];
-    mj_integratePos(m, q.data(), v.data(), dt);
+    if (static_cast<double>(error_.size()) * plan_.params().plan_dt <= t + 1e-9) sampleCop(sample, res, t);
+    rig_.controller.predictAcceleration(rig_.reference.contacts, res.tau, qdd);
+    return true;
   }
-  check.cop_error_max_m = error_max;
-  return error;
+
+  // Predicted CoP − reference ZMP every plan_dt so far (W, m), and its largest norm.
+  std::vector<Eigen::Vector2d>& error() { return error_; }
+  double errorMax() const { return error_max_; }
+
+ private:
+  // Samples the predicted whole-body CoP and how far it lies outside the soles that the schedule
+  // puts on the ground.
+  void sampleCop(const gait::GaitSample& sample, const wbc::ControlResult& res, double t) {
+    Eigen::Vector3d f = Eigen::Vector3d::Zero(), mo = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector2d> corners;
+    for (int foot = 0; foot < 2; ++foot) {
+      const int site = rig_.sole_sites[foot];
+      const Eigen::Vector3d p = rig_.robot.p_W_site(site);
+      const Eigen::Vector3d fi = res.wrench_pred[foot].head<3>();
+      f += fi;
+      mo += res.wrench_pred[foot].tail<3>() + p.cross(fi);
+      const gait::FootPhase phase = sample.contacts.foot[foot];
+      if (phase == gait::FootPhase::None) continue;
+      // The flat sole's corners; on a heel or toe edge that edge's two ends, where the pitched
+      // sole touches the floor.
+      const Eigen::Matrix3d R = rig_.robot.R_W_site(site);
+      if (phase == gait::FootPhase::Flat) {
+        const std::vector<Eigen::Vector2d> c =
+            gait::soleCorners(p.head<2>(), R.col(0).head<2>(), rig_.foot_length_m, rig_.foot_width_m);
+        corners.insert(corners.end(), c.begin(), c.end());
+      } else {
+        const double toward = phase == gait::FootPhase::Toe ? 0.5 : -0.5;
+        const Eigen::Vector3d edge = p + toward * rig_.foot_length_m * R.col(0);
+        for (double side : {0.5, -0.5}) corners.push_back((edge + side * rig_.foot_width_m * R.col(1)).head<2>());
+      }
+    }
+    const Eigen::Vector2d cop(-mo.y() / f.z(), mo.x() / f.z());
+    error_.push_back(cop - sample.p_W_zmp);
+    // A CoP that is not finite (no vertical load) is infinitely wrong, not silently skipped.
+    const double inf = std::numeric_limits<double>::infinity();
+    error_max_ = cop.allFinite() ? std::max(error_max_, error_.back().norm()) : inf;
+    const double outside = cop.allFinite() ? gait::distanceOutsideHull(cop, corners) : inf;
+    if (outside > check_.cop_outside_max_m) {
+      check_.cop_outside_max_m = outside;
+      check_.t_outside_max = t;
+      check_.contacts_at_max = sample.contacts;
+      check_.step_at_max = sample.step_index;
+    }
+  }
+
+  const gait::GaitPlan& plan_;
+  const DryRunRig& rig_;
+  PlanCheck& check_;
+  std::vector<Eigen::Vector2d> error_;
+  double error_max_ = 0.0;
+  bool first_ = true;
+  gait::ContactSchedule contacts_before_;
+};
+
+// Ticks of one coarse dry-run step: two plan samples (2 plan_dt) when plan_dt is a whole number of
+// ticks, else 1 (every step a tick).
+int coarseStride(double plan_dt_s, double timestep_s) {
+  const long per_sample = std::lround(plan_dt_s / timestep_s);
+  const bool whole = per_sample >= 1 && std::abs(per_sample * timestep_s - plan_dt_s) < 1e-9 * plan_dt_s;
+  return whole ? static_cast<int>(2 * per_sample) : 1;
 }
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qpos0, const DryRunRig& rig,
+                                    PlanCheck& check, DryRunStep stepping) {
+  const mjModel* m = rig.m;
+  std::vector<double> q(qpos0, qpos0 + m->nq), v(m->nv, 0.0), q_mid(m->nq), v_mid(m->nv);
+  Eigen::VectorXd qdd(m->nv), qdd_mid(m->nv);
+  check = PlanCheck{};
+  DryRunEvaluator evaluate(plan, rig, check);
+  // Every evaluation on the walk's tick grid (t = tick · timestep, as the walk's own ticks).
+  const double h = rig.timestep_s;
+  const int ticks = static_cast<int>(std::ceil(plan.duration() / h));
+  const int stride = stepping == DryRunStep::Coarse ? coarseStride(plan.params().plan_dt, h) : 1;
+  gait::GaitSample probe;
+  for (int k = 0; k <= ticks;) {
+    const double t = k * h;
+    // Ticks (semi-implicit Euler, as the simulation integrates) where a coarse step does not fit:
+    // off its grid, at the plan's end, or across a contact change (an impact, a new contact set).
+    bool tick = stride == 1 || k % stride != 0 || k + stride > ticks;
+    if (!tick) {
+      plan.sample(t, probe);
+      const gait::ContactSchedule now = probe.contacts;
+      for (int j = k + stride / 2; j <= k + stride && !tick; j += stride / 2) {
+        plan.sample(j * h, probe);
+        tick = probe.contacts != now;
+      }
+    }
+    if (!evaluate(q, v, t, qdd)) return std::move(evaluate.error());
+    if (tick) {
+      for (int j = 0; j < m->nv; ++j) v[j] += h * qdd[j];
+      mj_integratePos(m, q.data(), v.data(), h);
+      k += 1;
+      continue;
+    }
+    // Explicit midpoint over two plan samples: the half-step state, q̈ there, then the whole step
+    // with the midpoint's q̇ and q̈ (second order, so the coarse step keeps the CoP error).
+    const double step = stride * h;
+    q_mid = q;
+    mj_integratePos(m, q_mid.data(), v.data(), 0.5 * step);
+    for (int j = 0; j < m->nv; ++j) v_mid[j] = v[j] + 0.5 * step * qdd[j];
+    if (!evaluate(q_mid, v_mid, (k + stride / 2) * h, qdd_mid)) return std::move(evaluate.error());
+    mj_integratePos(m, q.data(), v_mid.data(), step);
+    for (int j = 0; j < m->nv; ++j) v[j] += step * qdd_mid[j];
+    k += stride;
+  }
+  check.cop_error_max_m = evaluate.errorMax();
+  return std::move(evaluate.error());
+}
+
+namespace {
 
 // The left leg's geometry on the standing model `d` (feet flat, pelvis upright).
 gait::LegGeometry legGeometry(const mjModel* m, const mjData* d, const Eigen::Vector2d& p_W_com, int sole_site) {
@@ -232,7 +298,7 @@ CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* q
   const int passes = gp.foot_roll ? kRollingZmpCorrectionIterations : kZmpCorrectionIterations;
   for (int iter = 0; iter <= passes; ++iter) {
     PlanCheck check;
-    const std::vector<Eigen::Vector2d> error = dryRun(*out.plan, qpos0, rig, check);
+    const std::vector<Eigen::Vector2d> error = dryRun(*out.plan, qpos0, rig, check, DryRunStep::Coarse);
     if (iter > 0 && !(check.cop_error_max_m < out.check.cop_error_max_m)) {
       out.plan = std::make_unique<gait::GaitPlan>(best);
       break;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "experiment/arm_condition.hpp"
 #include "experiment/config.hpp"
@@ -90,7 +91,18 @@ struct CorrectedPlan {
   PlanCheck check;
 };
 
-// Multibody ZMP correction: dry-runs the controller along `first` from `qpos0` at rest, and
+// How a dry run steps: tick by tick as the simulation integrates (semi-implicit Euler), or coarse:
+// explicit midpoint steps over two plan samples (2 plan_dt), every evaluation at a plan sample on
+// the tick grid, and ticks across each contact change (a fifth of the controller evaluations).
+enum class DryRunStep { Tick, Coarse };
+
+// Runs the controller along `plan` on its own model (ideal contacts, state integrated from qpos0
+// at rest). Returns, every plan_dt, predicted whole-body CoP − reference ZMP (W, m), and fills
+// `check` (a run that stops early has an infinite CoP error). Leaves `rig.robot` at its last state.
+std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qpos0, const DryRunRig& rig,
+                                    PlanCheck& check, DryRunStep stepping);
+
+// Multibody ZMP correction: dry-runs (coarse) the controller along `first` from `qpos0` at rest, and
 // moves the planned cart-table ZMP by the CoP error it predicts, until the whole-body CoP
 // follows ZMP_ref. Every corrected plan is dry-run again; one that makes the error larger is not
 // kept. Returns the best plan and its dry run. Leaves `rig.robot` at a dry run's last state.

@@ -43,32 +43,56 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   setUpPush(m);
   buildController(m, d);
 
-  // Planning dry-runs the controller along candidate plans through this walk's own fillReference.
-  const FillReference fill = [this](const gait::GaitPlan& plan, double t) -> const gait::GaitSample& {
-    plan_ = &plan;
-    fillReference(t);
-    return sample_;
-  };
-  const DryRunRig rig{m, *robot_, *controller_, ref_, fill, soles,
-                      human_.foot_length_m, human_.foot_width_m, config.sim.timestep};
-  CorrectedPlan corrected = correctPlan(std::move(first_plan), d->qpos, rig);
+  qpos_stand_.assign(d->qpos, d->qpos + m->nq);
+  CorrectedPlan corrected = correctPlan(std::move(first_plan), d->qpos, dryRunRig());
   walk_plan_ = std::move(corrected.plan);
   plan_ = walk_plan_.get();
   plan_check_ = corrected.check;
   robot_->update(d->qpos, d->qvel);
 
-  controller_->setFootMomentPolicy(footMomentPolicy(config.control));
-  // Arm joints with their own posture stiffness (critically damped).
-  for (std::size_t i = 0; i < human_.joints.size(); ++i) {
-    const double kp = armPostureKp(config.control, human_.joints[i].name);
-    if (kp >= 0.0) controller_->setJointPostureGains(static_cast<int>(i), kp, 2.0 * std::sqrt(kp));
-  }
+  configureController(true);
 
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
   foot_body_ = {mj_name2id(m, mjOBJ_BODY, names::kFootL), mj_name2id(m, mjOBJ_BODY, names::kFootR)};
   angle_probe_ = BodyAngleProbe(m);
   momentum_probe_ = AngularMomentumProbe(m);
+}
+
+DryRunRig WalkSession::dryRunRig() {
+  // Planning dry-runs the controller along candidate plans through this walk's own fillReference.
+  FillReference fill = [this](const gait::GaitPlan& plan, double t) -> const gait::GaitSample& {
+    plan_ = &plan;
+    fillReference(t);
+    return sample_;
+  };
+  return DryRunRig{world_->model(), *robot_, *controller_, ref_, std::move(fill), world_->soleSites(),
+                   human_.foot_length_m, human_.foot_width_m, config_.sim.timestep};
+}
+
+void WalkSession::configureController(bool walking) {
+  // Planning leaves the foot moment free, so every foot-moment condition walks the same plan.
+  controller_->setFootMomentPolicy(walking ? footMomentPolicy(config_.control) : wbc::FootMomentPolicy{});
+  // Arm joints with their own posture stiffness (critically damped) while walking.
+  for (std::size_t i = 0; i < human_.joints.size(); ++i) {
+    const double kp = armPostureKp(config_.control, human_.joints[i].name);
+    if (kp < 0.0) continue;
+    if (walking) {
+      controller_->setJointPostureGains(static_cast<int>(i), kp, 2.0 * std::sqrt(kp));
+    } else {
+      controller_->setJointPostureGains(static_cast<int>(i), config_.control.posture_kp, config_.control.posture_kd);
+    }
+  }
+}
+
+PlanCheck WalkSession::dryRunPlan(DryRunStep stepping) {
+  configureController(false);
+  PlanCheck check;
+  dryRun(*walk_plan_, qpos_stand_.data(), dryRunRig(), check, stepping);
+  configureController(true);
+  plan_ = walk_plan_.get();
+  robot_->update(world_->data()->qpos, world_->data()->qvel);
+  return check;
 }
 
 void WalkSession::setUpPush(const mjModel* m) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "experiment/angular_momentum.hpp"
 #include "experiment/arm_condition.hpp"
@@ -98,6 +99,10 @@ class WalkSession {
   // Empty if the feet can carry the plan (the dry run finished and its CoP stays within
   // kPlanCopTolerance of the support polygon); else what makes it infeasible, in words.
   std::string planInfeasibility() const { return experiment::planInfeasibility(plan_check_, walk_plan_->params()); }
+  // Dry-runs the plan being walked again with the given stepping (its CoP error after that plan's
+  // own correction), e.g. tick by tick to check the coarse planning. Leaves the robot view at the
+  // world's state. Allocates; not during a walk.
+  PlanCheck dryRunPlan(DryRunStep stepping);
   // Simulated time reached, s: the time of the last tick that stepped, or of the tick that failed.
   double simTime() const { return sim_time_; }
   // Horizontal COM at the start, m.
@@ -109,6 +114,12 @@ class WalkSession {
   // Checks perturb.time against the walk's end and sets the push's body and force (perturb.*);
   // throws ConfigError.
   void setUpPush(const mjModel* m);
+  // What the dry runs use: this walk's model, robot view, controller (as then configured) and
+  // reference filling.
+  DryRunRig dryRunRig();
+  // The controller as the walk uses it (walking: the config's foot-moment policy and arm posture
+  // gains) or as planning does (foot moment free, every posture gain the config's posture_kp/kd).
+  void configureController(bool walking);
   // Builds the controller for the standing pose in `d` and its upright orientation targets.
   void buildController(const mjModel* m, const mjData* d);
 
@@ -139,6 +150,8 @@ class WalkSession {
   double end_time_ = 0.0;
   double z_pelvis_ref_ = 0.0;
   PlanCheck plan_check_;
+  // The standing pose the walk and its dry runs start from (nq).
+  std::vector<double> qpos_stand_;
   double sim_time_ = 0.0;
   int steps_completed_ = 0;
   Eigen::Vector2d com_start_ = Eigen::Vector2d::Zero();
