@@ -1,7 +1,7 @@
 // The control tick (state in, torques out: the robot view taking the world's mj_step1 results +
 // all priority levels) on the default human, in double and single support, with flat soles and
 // with heel or toe line contacts (the general contact path and a mixed pair), beside one mj_step
-// of the same model, and the real-time factor of a whole walk. Run: build/armswing_bench
+// of the same model, the real-time factor of a whole walk and the time it takes to plan it. Run: build/armswing_bench
 #include <benchmark/benchmark.h>
 
 #include "experiment/config.hpp"
@@ -94,6 +94,14 @@ void BM_DynamicWalkRealTimeFactor(benchmark::State& state) {
   }
 }
 
+// Building the dynamic walk: model, standing pose and planning (the ZMP correction's dry runs).
+void BM_DynamicWalkPlanning(benchmark::State& state) {
+  for (auto _ : state) {
+    WalkSession s(presetConfig("dynamic", "free"));
+    benchmark::DoNotOptimize(s.planCheck().cop_error_max_m);
+  }
+}
+
 BENCHMARK(BM_ControlTick_DoubleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlTick_SingleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlTick_SingleSupportZeroMoment)->Unit(benchmark::kMicrosecond);
@@ -101,6 +109,7 @@ BENCHMARK(BM_ControlTick_ToeLineSingleSupportZeroMoment)->Unit(benchmark::kMicro
 BENCHMARK(BM_ControlTick_HeelLineAndFlatDoubleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MjStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DynamicWalkRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_DynamicWalkPlanning)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

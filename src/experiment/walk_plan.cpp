@@ -317,6 +317,12 @@ CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* q
     }
     out.plan = std::make_unique<gait::GaitPlan>(gp);
   }
+  // A plan the coarse dry runs find infeasible (stopped, or a CoP off the soles) is judged again
+  // tick by tick, so that a verdict that stops the walk, and its reason, never rest on the coarse
+  // integration (near a fall the two part ways).
+  if (!out.check.failure.empty() || out.check.cop_outside_max_m > kPlanCopTolerance) {
+    dryRun(*out.plan, qpos0, rig, out.check, DryRunStep::Tick);
+  }
   return out;
 }
 

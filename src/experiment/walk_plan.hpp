@@ -105,7 +105,8 @@ std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qp
 // Multibody ZMP correction: dry-runs (coarse) the controller along `first` from `qpos0` at rest, and
 // moves the planned cart-table ZMP by the CoP error it predicts, until the whole-body CoP
 // follows ZMP_ref. Every corrected plan is dry-run again; one that makes the error larger is not
-// kept. Returns the best plan and its dry run. Leaves `rig.robot` at a dry run's last state.
+// kept. Returns the best plan and its dry run (tick by tick when the coarse one finds the plan
+// infeasible). Leaves `rig.robot` at a dry run's last state.
 CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* qpos0,
                           const DryRunRig& rig);
 

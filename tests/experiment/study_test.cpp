@@ -104,7 +104,7 @@ TEST(StudyCommand, FallsAndFailedWalksAreRowsWithTheirReasons) {
   // Point 0002's run directory is blocked by a file that is not a run directory: its walk refuses.
   fs::create_directories(out / "points" / "0002_ground.friction=1");
   std::ofstream(out / "points" / "0002_ground.friction=1" / "notes.txt") << "not a run\n";
-  const auto r = study("--grid ground.friction=0.05,0.5,1 --set gait.steps=4 --jobs 2 --no-figures --out " + out.string());
+  const auto r = study("--grid ground.friction=0.08,0.5,1 --set gait.steps=4 --jobs 2 --no-figures --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json points = jsonOf(out / "study.json")["points"];
   ASSERT_EQ(points.size(), 3u);
