@@ -72,6 +72,7 @@ void plasticImpact(const robot::RobotView& robot, const wbc::ContactSet& contact
 // One controller evaluation of a dry run: the predicted whole-body CoP against the reference ZMP.
 class DryRunEvaluator {
  public:
+  // Evaluates the controller along `plan` on `rig`, filling `check`.
   DryRunEvaluator(const gait::GaitPlan& plan, const DryRunRig& rig, PlanCheck& check)
       : plan_(plan), rig_(rig), check_(check) {}
 
@@ -142,11 +143,14 @@ class DryRunEvaluator {
     }
   }
 
+  // The plan dry-run, the rig it runs on, and the check it fills.
   const gait::GaitPlan& plan_;
   const DryRunRig& rig_;
   PlanCheck& check_;
+  // CoP − ZMP_ref samples (W, m) and the largest norm so far (m).
   std::vector<Eigen::Vector2d> error_;
   double error_max_ = 0.0;
+  // True before the first evaluation; the contact schedule of the last one.
   bool first_ = true;
   gait::ContactSchedule contacts_before_;
 };
