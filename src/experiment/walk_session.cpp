@@ -43,26 +43,14 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   setUpPush(m);
   buildController(m, d);
 
-  // Planning dry-runs the controller along candidate plans through this walk's own fillReference.
-  const FillReference fill = [this](const gait::GaitPlan& plan, double t) -> const gait::GaitSample& {
-    plan_ = &plan;
-    fillReference(t);
-    return sample_;
-  };
-  const DryRunRig rig{m, *robot_, *controller_, ref_, fill, soles,
-                      human_.foot_length_m, human_.foot_width_m, config.sim.timestep};
-  CorrectedPlan corrected = correctPlan(std::move(first_plan), d->qpos, rig);
+  qpos_stand_.assign(d->qpos, d->qpos + m->nq);
+  CorrectedPlan corrected = correctPlan(std::move(first_plan), d->qpos, dryRunRig());
   walk_plan_ = std::move(corrected.plan);
   plan_ = walk_plan_.get();
   plan_check_ = corrected.check;
   robot_->update(d->qpos, d->qvel);
 
-  controller_->setFootMomentPolicy(footMomentPolicy(config.control));
-  // Arm joints with their own posture stiffness (critically damped).
-  for (std::size_t i = 0; i < human_.joints.size(); ++i) {
-    const double kp = armPostureKp(config.control, human_.joints[i].name);
-    if (kp >= 0.0) controller_->setJointPostureGains(static_cast<int>(i), kp, 2.0 * std::sqrt(kp));
-  }
+  configureController(true);
 
   qadr_shoulder_ = {jointQposAddress(m, "shoulder_flex_l"), jointQposAddress(m, "shoulder_flex_r")};
   qadr_hip_ = {jointQposAddress(m, "hip_flex_l"), jointQposAddress(m, "hip_flex_r")};
@@ -71,6 +59,42 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   if (hand_body_[0] < 0 || hand_body_[1] < 0) throw sim::MujocoError("the model has no hand_l / hand_r body");
   angle_probe_ = BodyAngleProbe(m);
   momentum_probe_ = AngularMomentumProbe(m);
+}
+
+DryRunRig WalkSession::dryRunRig() {
+  // Planning dry-runs the controller along candidate plans through this walk's own fillReference.
+  FillReference fill = [this](const gait::GaitPlan& plan, double t) -> const gait::GaitSample& {
+    plan_ = &plan;
+    fillReference(t);
+    return sample_;
+  };
+  return DryRunRig{world_->model(), *robot_, *controller_, ref_, std::move(fill), world_->soleSites(),
+                   human_.foot_length_m, human_.foot_width_m, config_.sim.timestep};
+}
+
+void WalkSession::configureController(bool walking) {
+  // Planning leaves the foot moment free, so every foot-moment condition walks the same plan.
+  controller_->setFootMomentPolicy(walking ? footMomentPolicy(config_.control) : wbc::FootMomentPolicy{});
+  // Arm joints with their own posture stiffness (critically damped) while walking.
+  for (std::size_t i = 0; i < human_.joints.size(); ++i) {
+    const double kp = armPostureKp(config_.control, human_.joints[i].name);
+    if (kp < 0.0) continue;
+    if (walking) {
+      controller_->setJointPostureGains(static_cast<int>(i), kp, 2.0 * std::sqrt(kp));
+    } else {
+      controller_->setJointPostureGains(static_cast<int>(i), config_.control.posture_kp, config_.control.posture_kd);
+    }
+  }
+}
+
+PlanCheck WalkSession::dryRunPlan(DryRunStep stepping) {
+  configureController(false);
+  PlanCheck check;
+  dryRun(*walk_plan_, qpos_stand_.data(), dryRunRig(), check, stepping);
+  configureController(true);
+  plan_ = walk_plan_.get();
+  robot_->update(world_->data()->qpos, world_->data()->qvel);
+  return check;
 }
 
 void WalkSession::setUpPush(const mjModel* m) {
@@ -134,13 +158,19 @@ SessionStatus WalkSession::tick() {
   mjData* d = world_->data();
   const double t = d->time;
   sim_time_ = t;
-  robot_->update(d->qpos, d->qvel);
   if (!Eigen::Map<const Eigen::VectorXd>(d->qpos, world_->model()->nq).allFinite() ||
       !Eigen::Map<const Eigen::VectorXd>(d->qvel, world_->model()->nv).allFinite()) {
     status_ = SessionStatus::Failed;
     reason_ = "non-finite state at t = " + std::to_string(t) + " s";
     return status_;
   }
+  // The physics step's first half computes the kinematics, COM, mass matrix and its factor for
+  // this state; the controller's view takes them from there instead of computing them again.
+  if (!world_->beginStep(reason_)) {
+    status_ = SessionStatus::Failed;
+    return status_;
+  }
+  robot_->updateFromStep(d);
 
   fillReference(t);
   const wbc::ControlResult& res = controller_->compute(ref_);
@@ -178,7 +208,7 @@ SessionStatus WalkSession::tick() {
     r.f_W_push = pushing ? f_W_push_ : Eigen::Vector3d::Zero();
     Eigen::Map<Eigen::Vector3d>(d->xfrc_applied + 6 * push_body_) = r.f_W_push;
   }
-  if (!world_->step(res.tau, reason_)) {
+  if (!world_->finishStep(res.tau, reason_)) {
     status_ = SessionStatus::Failed;
     return status_;
   }
