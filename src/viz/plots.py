@@ -365,10 +365,14 @@ def legend_outside(ax, extra=()):
               fontsize=8, framealpha=0.9, borderaxespad=0.0)
 
 
-# Writes a figure as NAME.png and NAME.svg in outdir; returns the two paths.
+# The file formats save() writes (--formats).
+FORMATS = ["png", "svg"]
+
+
+# Writes a figure as NAME.<format> in outdir for each of FORMATS; returns the paths.
 def save(fig, outdir, name):
     paths = []
-    for ext in ("png", "svg"):
+    for ext in FORMATS:
         path = os.path.join(outdir, f"{name}.{ext}")
         meta = {"Date": None} if ext == "svg" else {"Software": None}
         try:
@@ -843,6 +847,8 @@ def build_parser():
         prog="plots.py",
         description="Figures (PNG and SVG) of armswing run directories, after Park 2008.",
         epilog="Bad input exits with status 2 and a message naming the directory or file.")
+    parser.add_argument("--formats", default="png,svg", choices=["png,svg", "png", "svg"],
+                        help="files per figure (default png,svg; the report page needs only png)")
     sub = parser.add_subparsers(dest="command", required=True, metavar="{walk,reproduce,sweep}")
     p = sub.add_parser("walk", help="one walk directory (armswing walk --out DIR)",
                        description="com_top_view, shoulder_flexion, stance_moment of one walk.")
@@ -884,6 +890,7 @@ def run(args):
 def main(argv=None):
     args = build_parser().parse_args(argv)
     matplotlib.rcParams["svg.hashsalt"] = "armswing"  # reproducible SVG ids
+    FORMATS[:] = args.formats.split(",")
     try:
         paths = run(args)
     except InputError as exc:

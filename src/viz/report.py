@@ -198,6 +198,15 @@ details { margin-bottom: 0.5em; }
 """
 
 
+# Frames per second of the page's videos.
+VIDEO_FPS = 20
+
+
+# Simulated seconds per video second of a run's video: the static walk (2 s steps) plays at 2x.
+def video_speed(run):
+    return 2 if run.startswith("static") else 1
+
+
 def build_page(d, comp, figdir, snapshots, videos):
     title = "armswing: arm swing from the stance foot's vertical moment (reproduce run)"
     parts = [
@@ -241,8 +250,10 @@ def build_page(d, comp, figdir, snapshots, videos):
     if videos:
         parts.append("<h2>Videos</h2><div class=\"videos\">")
         for run in videos:
+            speed = video_speed(run)
             parts.append(f"<figure><video controls preload=\"metadata\" src=\"videos/{esc(run)}.mp4\">"
-                         f"</video><figcaption>{esc(run)}</figcaption></figure>")
+                         f"</video><figcaption>{esc(run)}{f' ({speed}× speed)' if speed != 1 else ''}"
+                         f"</figcaption></figure>")
         parts.append("</div>")
     parts.append("<h2>Configurations</h2>")
     for run in RUNS:
@@ -303,10 +314,10 @@ def main():
         os.makedirs(os.path.join(d, "videos"), exist_ok=True)
         for run in sorted(videos, key=lambda r: -walk_length(d, r)):
             jobs.append((prefix + [render, "video", os.path.join(d, run), "--out",
-                                   os.path.join(d, "videos", f"{run}.mp4"),
-                                   "--width", "640", "--height", "360"], f"video {run}"))
-    jobs.insert(min(2, len(jobs)), ([args.python, os.path.join(HERE, "plots.py"), "reproduce", d, "--out", figdir],
-                                    "figures (plots.py)"))
+                                   os.path.join(d, "videos", f"{run}.mp4"), "--width", "640", "--height", "360",
+                                   "--fps", str(VIDEO_FPS), "--speed", str(video_speed(run))], f"video {run}"))
+    jobs.insert(min(2, len(jobs)), ([args.python, os.path.join(HERE, "plots.py"), "--formats", "png", "reproduce", d,
+                                     "--out", figdir], "figures (plots.py)"))
     if render:
         for gait in GAITS:
             out = os.path.join(figdir, f"snapshots_{gait}.png")
