@@ -8,7 +8,7 @@ find_path(LODEPNG_INCLUDE_DIR lodepng.h)
 find_library(LODEPNG_LIBRARY NAMES lodepng)
 
 if(glfw3_FOUND AND LODEPNG_INCLUDE_DIR AND LODEPNG_LIBRARY)
-  add_library(armswing_viz STATIC display.cpp glfw_display.cpp renderer.cpp snapshot_placement.cpp live_plot.cpp viewer.cpp replay.cpp)
+  add_library(armswing_viz STATIC display.cpp glfw_display.cpp renderer.cpp snapshot_placement.cpp live_plot.cpp scene_window.cpp viewer.cpp replay.cpp)
   target_include_directories(armswing_viz PUBLIC "${CMAKE_SOURCE_DIR}/src" PRIVATE "${LODEPNG_INCLUDE_DIR}")
   target_link_libraries(armswing_viz PUBLIC armswing_experiment mujoco_lib PRIVATE glfw "${LODEPNG_LIBRARY}")
 

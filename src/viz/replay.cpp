@@ -9,15 +9,16 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <thread>
 
 #include "model/human_model.hpp"
 #include "viz/display.hpp"
 #include "viz/errors.hpp"
-#include "viz/glfw_display.hpp"
 #include "viz/live_plot.hpp"
 #include "viz/renderer.hpp"
+#include "viz/scene_window.hpp"
 #include "viz/snapshot_placement.hpp"
 
 namespace armswing::viz {
@@ -81,7 +82,6 @@ double wallNow() { return std::chrono::duration<double>(std::chrono::steady_cloc
 class Replayer {
  public:
   Replayer(const std::string& run_dir, const ViewerOptions& options);
-  ~Replayer();
   Replayer(const Replayer&) = delete;
   Replayer& operator=(const Replayer&) = delete;
   // The loop; returns the exit status.
@@ -104,18 +104,14 @@ class Replayer {
   ViewerOptions options_;
   PlotRows plot_rows_;
   std::string banner_;
-  GLFWwindow* window_ = nullptr;
   sim::DataPtr data_;
   int pelvis_body_ = -1;
-  mjvScene scene_;
-  mjvCamera camera_;
-  mjvOption option_;
-  mjrContext context_;
+  // The window and MuJoCo's drawing state.
+  std::unique_ptr<SceneWindow> gl_;
   CameraView view_;
   std::string camera_name_ = "oblique";
   LivePlot moment_plot_, shoulder_plot_;
   std::vector<int> pending_keys_;
-  std::vector<unsigned char> pixels_;
   // Replay time, s; paused; index into kReplaySpeeds; key help shown; quit asked.
   double t_ = 0.0;
   bool paused_ = false, show_help_ = true, quit_ = false;
@@ -133,38 +129,13 @@ Replayer::Replayer(const std::string& run_dir, const ViewerOptions& options)
       shoulder_plot_("shoulder flexion (deg, forward +)",
                      {{"left", {0.3f, 0.85f, 0.35f}}, {"right", {0.95f, 0.35f, 0.6f}}}, kReplayPlotWindow_s,
                      kReplayPlotSample_s, 5.0, 180.0) {
-  mjv_defaultScene(&scene_);
-  mjv_defaultCamera(&camera_);
-  mjv_defaultOption(&option_);
-  mjr_defaultContext(&context_);
   data_.reset(mj_makeData(run_.model.get()));
   pelvis_body_ = mj_name2id(run_.model.get(), mjOBJ_BODY, model::names::kPelvis);
   view_ = cameraPreset(run_, camera_name_);
-  for (int g = 0; g < mjNGROUP; ++g) option_.sitegroup[g] = 0;
   t_ = run_.times.front();
-  initGlfw("armswing_view");
-  window_ = createGlfwWindow(options_.width, options_.height, "armswing replay: " + run_dir, true, true);
-  glfwSwapInterval(1);
-  glfwSetWindowUserPointer(window_, this);
-  glfwSetKeyCallback(window_, onKey);
-  glfwSetScrollCallback(window_, onScroll);
-  try {
-    mjv_makeScene(run_.model.get(), &scene_, 2000);
-    mjr_makeContext(run_.model.get(), &context_, options_.height >= 1000 ? mjFONTSCALE_150 : mjFONTSCALE_100);
-  } catch (...) {
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-    glfwDestroyWindow(window_);
-    glfwTerminate();
-    throw;
-  }
-}
-
-Replayer::~Replayer() {
-  mjr_freeContext(&context_);
-  mjv_freeScene(&scene_);
-  glfwDestroyWindow(window_);
-  glfwTerminate();
+  gl_ = std::make_unique<SceneWindow>(*run_.model, options_.width, options_.height, "armswing replay: " + run_dir, this,
+                                      onKey, onScroll);
+  for (int g = 0; g < mjNGROUP; ++g) gl_->option.sitegroup[g] = 0;
 }
 
 void Replayer::onKey(GLFWwindow* window, int key, int, int action, int) {
@@ -201,18 +172,17 @@ void Replayer::handleKey(int key) {
 }
 
 void Replayer::draw() {
-  int width = 0, height = 0;
-  glfwGetFramebufferSize(window_, &width, &height);
+  const auto [width, height] = gl_->framebufferSize();
   const int plot_width = std::max(320, static_cast<int>(0.34 * width));
   const mjrRect scene_rect{0, 0, std::max(1, width - plot_width), height};
-  mjr_setBuffer(mjFB_WINDOW, &context_);
+  mjr_setBuffer(mjFB_WINDOW, &gl_->context);
   mjr_rectangle(mjrRect{0, 0, width, height}, 0.1f, 0.1f, 0.12f, 1.0f);
   const size_t sample = run_.sampleAt(t_);
   mju_copy(data_->qpos, run_.qpos[sample].data(), run_.model->nq);
   mj_forward(run_.model.get(), data_.get());
-  followPelvis(*run_.model, *data_, pelvis_body_, view_, camera_);
-  mjv_updateScene(run_.model.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-  mjr_render(scene_rect, &scene_, &context_);
+  followPelvis(*run_.model, *data_, pelvis_body_, view_, gl_->camera);
+  mjv_updateScene(run_.model.get(), data_.get(), &gl_->option, nullptr, &gl_->camera, mjCAT_ALL, &gl_->scene);
+  mjr_render(scene_rect, &gl_->scene, &gl_->context);
   // The plots hold the window up to the replay time, refilled every frame so that scrubbing back works.
   moment_plot_.clear();
   shoulder_plot_.clear();
@@ -223,29 +193,25 @@ void Replayer::draw() {
     moment_plot_.push(tt[i], m);
     shoulder_plot_.push(tt[i], s);
   }
-  moment_plot_.draw(mjrRect{scene_rect.width, height - height / 2, plot_width, height / 2}, context_);
-  shoulder_plot_.draw(mjrRect{scene_rect.width, 0, plot_width, height - height / 2}, context_);
+  moment_plot_.draw(mjrRect{scene_rect.width, height - height / 2, plot_width, height / 2}, gl_->context);
+  shoulder_plot_.draw(mjrRect{scene_rect.width, 0, plot_width, height - height / 2}, gl_->context);
   const SupportPhase* phase = run_.phaseAt(run_.times[sample]);
   char right[256];
   std::snprintf(right, sizeof right, "%s\n%.2f / %.2f s\n%gx\n%d (%s)\n%s\n%s", conditionLabel(run_.config).c_str(),
                 run_.times[sample], run_.times.back(), kReplaySpeeds[speed_index_], phase ? phase->step : 0,
                 phase ? phase->support.c_str() : "", camera_name_.c_str(), paused_ ? "paused" : "playing");
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, scene_rect, "replay\ntime\nspeed\nstep\ncamera\nstate", right, &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, scene_rect, "replay\ntime\nspeed\nstep\ncamera\nstate", right, &gl_->context);
   if (show_help_) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, scene_rect, "Space\nS\nLeft, Right\n, .\nHome, End\n1-5\nwheel\nH\nEsc",
                 "pause / play\nspeed 1x 0.5x 0.25x 0.1x 2x\n-/+ 0.1 s\n-/+ 1 s\nstart, end\ncamera: oblique side front top follow\n"
                 "zoom\nhide this help\nquit",
-                &context_);
+                &gl_->context);
   }
-  if (!banner_.empty()) mjr_overlay(mjFONT_BIG, mjGRID_BOTTOMRIGHT, scene_rect, banner_.c_str(), nullptr, &context_);
+  if (!banner_.empty()) mjr_overlay(mjFONT_BIG, mjGRID_BOTTOMRIGHT, scene_rect, banner_.c_str(), nullptr, &gl_->context);
 }
 
 void Replayer::screenshot(const std::string& path) {
-  int width = 0, height = 0;
-  glfwGetFramebufferSize(window_, &width, &height);
-  pixels_.resize(3 * static_cast<size_t>(width) * height);
-  mjr_readPixels(pixels_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
-  writePng(fromBottomUp(pixels_.data(), width, height), path);
+  const auto [width, height] = gl_->savePng(path);
   std::printf("%s: %dx%d at t = %.3f s of the replay\n", path.c_str(), width, height, t_);
   std::fflush(stdout);
 }
@@ -260,13 +226,13 @@ int Replayer::run() {
       glfwPollEvents();
       draw();
       screenshot(s.path);
-      glfwSwapBuffers(window_);
+      glfwSwapBuffers(gl_->window);
     }
     return 0;
   }
   const double start = wallNow();
   double last = start;
-  while (!glfwWindowShouldClose(window_) && !quit_) {
+  while (!glfwWindowShouldClose(gl_->window) && !quit_) {
     const double now = wallNow();
     glfwPollEvents();
     for (size_t i = 0; i < pending_keys_.size(); ++i) handleKey(pending_keys_[i]);
@@ -274,7 +240,7 @@ int Replayer::run() {
     if (!paused_) seek(t_ + (now - last) * kReplaySpeeds[speed_index_]);
     last = now;
     draw();
-    glfwSwapBuffers(window_);
+    glfwSwapBuffers(gl_->window);
     if (options_.timeout_s > 0.0 && now - start >= options_.timeout_s) return 0;
     const double spare = 1.0 / kReplayMaxFps - (wallNow() - now);
     if (spare > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(spare));

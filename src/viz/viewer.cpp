@@ -15,10 +15,10 @@
 #include "experiment/walk_session.hpp"
 #include "viz/display.hpp"
 #include "viz/errors.hpp"
-#include "viz/glfw_display.hpp"
 #include "viz/live_plot.hpp"
 #include "viz/realtime_pacer.hpp"
 #include "viz/renderer.hpp"
+#include "viz/scene_window.hpp"
 
 namespace armswing::viz {
 
@@ -135,14 +135,11 @@ class Viewer {
 
   experiment::Config config_;
   ViewerOptions options_;
-  GLFWwindow* window_ = nullptr;
   sim::ModelPtr model_;
   sim::DataPtr data_;
   int pelvis_body_ = -1;
-  mjvScene scene_;
-  mjvCamera camera_;
-  mjvOption option_;
-  mjrContext context_;
+  // The window and MuJoCo's drawing state (after model_, which it draws).
+  std::unique_ptr<SceneWindow> gl_;
   CameraView view_, default_view_;
   std::unique_ptr<WalkSession> session_;
   std::future<std::unique_ptr<WalkSession>> planning_;
@@ -154,7 +151,6 @@ class Viewer {
   std::vector<int> pending_keys_;
   std::vector<bool> screenshot_taken_;
   std::vector<bool> key_fired_;
-  std::vector<unsigned char> pixels_;
   bool paused_ = false, show_help_ = true, reported_end_ = false;
   size_t speed_index_ = 0;
   // Measured playback rate (simulation s per wall s) and the clocks it is measured from.
@@ -178,10 +174,6 @@ Viewer::Viewer(const experiment::Config& config, const ViewerOptions& options)
                      {{"left", {0.3f, 0.85f, 0.35f}}, {"right", {0.95f, 0.35f, 0.6f}}}, kPlotWindow_s, kPlotSample_s,
                      5.0, 180.0),
       pacer_(config.sim.timestep, kMaxCatchUp_s) {
-  mjv_defaultScene(&scene_);
-  mjv_defaultCamera(&camera_);
-  mjv_defaultOption(&option_);
-  mjr_defaultContext(&context_);
   // The display model first: a body MuJoCo rejects is reported before a window opens.
   model_ = makeDisplayModel(model::buildHumanModel(config_.body), config_);
   data_.reset(mj_makeData(model_.get()));
@@ -189,26 +181,9 @@ Viewer::Viewer(const experiment::Config& config, const ViewerOptions& options)
   if (pelvis_body_ < 0) throw RenderError("the model has no body named '" + std::string(model::names::kPelvis) + "'");
   const double h = config_.body.height_m;
   default_view_ = view_ = CameraView{120.0, -10.0, 1.7 * h, 0.0, 0.5 * h};
+  gl_ = std::make_unique<SceneWindow>(*model_, options_.width, options_.height, "armswing view", this, onKey, onScroll);
   // Sites (sole centres) are the controller's markers, not part of the body's look.
-  for (int g = 0; g < mjNGROUP; ++g) option_.sitegroup[g] = 0;
-
-  initGlfw("armswing_view");
-  window_ = createGlfwWindow(options_.width, options_.height, "armswing view", true, true);
-  glfwSwapInterval(1);
-  glfwSetWindowUserPointer(window_, this);
-  glfwSetKeyCallback(window_, onKey);
-  glfwSetScrollCallback(window_, onScroll);
-  try {
-    mjv_makeScene(model_.get(), &scene_, 2000);
-    // Text readable but not crowding the body: larger on large windows.
-    mjr_makeContext(model_.get(), &context_, options_.height >= 1000 ? mjFONTSCALE_150 : mjFONTSCALE_100);
-  } catch (...) {
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-    glfwDestroyWindow(window_);
-    glfwTerminate();
-    throw;
-  }
+  for (int g = 0; g < mjNGROUP; ++g) gl_->option.sitegroup[g] = 0;
   pending_keys_.reserve(64);
   screenshot_taken_.assign(options_.screenshots.size(), false);
   key_fired_.assign(options_.keys.size(), false);
@@ -217,10 +192,6 @@ Viewer::Viewer(const experiment::Config& config, const ViewerOptions& options)
 Viewer::~Viewer() {
   // A walk still being planned finishes on its thread before the window goes.
   if (planning_.valid()) planning_.wait();
-  mjr_freeContext(&context_);
-  mjv_freeScene(&scene_);
-  glfwDestroyWindow(window_);
-  glfwTerminate();
 }
 
 void Viewer::onKey(GLFWwindow* window, int key, int, int action, int) {
@@ -263,7 +234,7 @@ void Viewer::collectPlanned() {
 void Viewer::handleKey(int key) {
   switch (key) {
     case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q: glfwSetWindowShouldClose(window_, GLFW_TRUE); return;
+    case GLFW_KEY_Q: glfwSetWindowShouldClose(gl_->window, GLFW_TRUE); return;
     case GLFW_KEY_H:
     case GLFW_KEY_F1: show_help_ = !show_help_; return;
     case GLFW_KEY_C: view_ = default_view_; return;
@@ -311,8 +282,8 @@ void Viewer::handleKey(int key) {
 
 void Viewer::handleMouse() {
   double x = 0.0, y = 0.0;
-  glfwGetCursorPos(window_, &x, &y);
-  const bool down = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  glfwGetCursorPos(gl_->window, &x, &y);
+  const bool down = glfwGetMouseButton(gl_->window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
   if (down && dragging_) {
     view_.azimuth_deg -= 0.3 * (x - cursor_x_);
     view_.elevation_deg = std::clamp(view_.elevation_deg - 0.3 * (y - cursor_y_), -89.0, 89.0);
@@ -384,12 +355,11 @@ void Viewer::advance(double wall_dt_s) {
 }
 
 void Viewer::draw() {
-  int width = 0, height = 0;
-  glfwGetFramebufferSize(window_, &width, &height);
+  const auto [width, height] = gl_->framebufferSize();
   const mjrRect full{0, 0, width, height};
   const int plot_width = std::max(320, static_cast<int>(kPlotColumnShare * width));
   const mjrRect scene_rect{0, 0, std::max(1, width - plot_width), height};
-  mjr_setBuffer(mjFB_WINDOW, &context_);
+  mjr_setBuffer(mjFB_WINDOW, &gl_->context);
   mjr_rectangle(full, 0.1f, 0.1f, 0.12f, 1.0f);
 
   if (session_) {
@@ -398,15 +368,15 @@ void Viewer::draw() {
     mju_copy(data_->qvel, d->qvel, model_->nv);
     data_->time = d->time;
     mj_forward(model_.get(), data_.get());
-    followPelvis(*model_, *data_, pelvis_body_, view_, camera_);
-    mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
-    mjr_render(scene_rect, &scene_, &context_);
+    followPelvis(*model_, *data_, pelvis_body_, view_, gl_->camera);
+    mjv_updateScene(model_.get(), data_.get(), &gl_->option, nullptr, &gl_->camera, mjCAT_ALL, &gl_->scene);
+    mjr_render(scene_rect, &gl_->scene, &gl_->context);
   }
 
   // Plots: the column on the right, moment above shoulders.
   const int top_height = height / 2;
-  moment_plot_.draw(mjrRect{scene_rect.width, height - top_height, plot_width, top_height}, context_);
-  shoulder_plot_.draw(mjrRect{scene_rect.width, 0, plot_width, height - top_height}, context_);
+  moment_plot_.draw(mjrRect{scene_rect.width, height - top_height, plot_width, top_height}, gl_->context);
+  shoulder_plot_.draw(mjrRect{scene_rect.width, 0, plot_width, height - top_height}, gl_->context);
 
   // State, top left.
   char right[512];
@@ -428,16 +398,16 @@ void Viewer::draw() {
   std::snprintf(right, sizeof(right), "%s\n%.2f / %.2f s\n%gx%s\n%d / %d\n%s", mode.c_str(), simTime(),
                 session_ ? session_->endTime() : 0.0, speed, rate, session_ ? session_->stepsCompleted() : 0,
                 config_.gait.steps, state);
-  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, scene_rect, "foot moment\ntime\nspeed\nsteps\nstatus", right, &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, scene_rect, "foot moment\ntime\nspeed\nsteps\nstatus", right, &gl_->context);
 
   // Keys, bottom left.
   if (show_help_) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, scene_rect, "M\nSpace\nS\nR\nC, drag, wheel\nH\nEsc",
                 "foot moment free <-> zero\npause / resume\nspeed 1x 0.5x 0.25x 0.1x\nreset (restart the walk)\n"
                 "camera: reset, rotate, zoom\nhide this help\nquit",
-                &context_);
+                &gl_->context);
   } else {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, scene_rect, "H", "help", &context_);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, scene_rect, "H", "help", &gl_->context);
   }
 
   drawBanner(scene_rect, height, status);
@@ -445,26 +415,26 @@ void Viewer::draw() {
 
 void Viewer::drawBanner(const mjrRect& scene_rect, int height, SessionStatus status) {
   const int banner_w = std::min(scene_rect.width - 40, 900);
-  const int line_h = 2 * context_.charHeight;
+  const int line_h = 2 * gl_->context.charHeight;
   const int bx = (scene_rect.width - banner_w) / 2;
   if (planning_.valid() || !session_) {
     mjr_label(mjrRect{bx, height / 2, banner_w, line_h}, mjFONT_NORMAL,
               "Planning the walk (ZMP preview + controller dry runs, a few seconds)...", 0.1f, 0.2f, 0.35f, 0.85f,
-              1.0f, 1.0f, 1.0f, &context_);
+              1.0f, 1.0f, 1.0f, &gl_->context);
   } else if (status != SessionStatus::Running) {
     const bool ok = status == SessionStatus::Finished;
     char title[128];
     std::snprintf(title, sizeof(title), "Walk %s at t = %.2f s (%d/%d steps)", statusName(status), simTime(),
                   session_->stepsCompleted(), config_.gait.steps);
-    const int big_h = 2 * context_.charHeightBig;
+    const int big_h = 2 * gl_->context.charHeightBig;
     const int y0 = height - 4 * line_h - big_h;
     mjr_label(mjrRect{bx, y0, banner_w, big_h}, mjFONT_BIG, title, ok ? 0.1f : 0.55f, ok ? 0.4f : 0.1f, 0.1f, 0.9f,
-              1.0f, 1.0f, 1.0f, &context_);
+              1.0f, 1.0f, 1.0f, &gl_->context);
     const std::string why = session_->reason().empty() ? std::string("the planned steps are done") : session_->reason();
     mjr_label(mjrRect{bx, y0 - line_h, banner_w, line_h}, mjFONT_NORMAL, why.c_str(), 0.0f, 0.0f, 0.0f, 0.75f, 1.0f,
-              1.0f, 1.0f, &context_);
+              1.0f, 1.0f, &gl_->context);
     mjr_label(mjrRect{bx, y0 - 2 * line_h, banner_w, line_h}, mjFONT_NORMAL, "press R to walk again", 0.0f, 0.0f, 0.0f,
-              0.75f, 1.0f, 1.0f, 0.6f, &context_);
+              0.75f, 1.0f, 1.0f, 0.6f, &gl_->context);
   }
 }
 
@@ -479,11 +449,7 @@ bool Viewer::takeDueScreenshots() {
       left = true;
       continue;
     }
-    int width = 0, height = 0;
-    glfwGetFramebufferSize(window_, &width, &height);
-    pixels_.resize(3 * static_cast<size_t>(width) * height);
-    mjr_readPixels(pixels_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
-    writePng(fromBottomUp(pixels_.data(), width, height), s.path);
+    const auto [width, height] = gl_->savePng(s.path);
     screenshot_taken_[i] = true;
     std::printf("%s: %dx%d at t = %.3f s%s\n", s.path.c_str(), width, height, simTime(),
                 ended && simTime() < s.at_s ? " (the walk ended before the time asked)" : "");
@@ -497,7 +463,7 @@ int Viewer::run() {
   const double start = wallSeconds();
   double last = start;
   rate_wall_mark_ = start;
-  while (!glfwWindowShouldClose(window_)) {
+  while (!glfwWindowShouldClose(gl_->window)) {
     const double frame_start = wallSeconds();
     glfwPollEvents();
     handleMouse();
@@ -518,7 +484,7 @@ int Viewer::run() {
     const double draw_start = wallSeconds();
     draw();
     const bool all_taken = takeDueScreenshots();
-    glfwSwapBuffers(window_);
+    glfwSwapBuffers(gl_->window);
     // Drawing and presenting (software OpenGL does its work here; vsync waits here).
     draw_s_ = wallSeconds() - draw_start;
     if (all_taken) return 0;
