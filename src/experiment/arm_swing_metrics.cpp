@@ -95,6 +95,7 @@ void ArmSwingAccumulator::add(const TickRecord& r) {
   for (int f = 0; f < 2; ++f) {
     if (r.wrench_meas[f].f_W.z() < kStanceForceMin_N) continue;
     free_peak_[f] = std::max(free_peak_[f], std::abs(r.wrench_meas[f].m_z_free));
+    mz_peak_all_ = std::max(mz_peak_all_, std::abs(r.wrench_meas[f].m_W_sole.z()));
     ++stance_ticks_[f];
   }
   if (tick_++ % sample_every_ == 0) {
@@ -137,7 +138,7 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
     m.shoulder_min.fill(nan), m.shoulder_max.fill(nan);
     m.corr_shoulders = m.corr_shoulder_l_hip_r = m.corr_shoulder_r_hip_l = nan;
     m.corr_shoulder_l_hip_l = m.corr_shoulder_r_hip_r = nan;
-    m.moment_z_rms = m.moment_z_peak = m.moment_z_pred_rms = nan;
+    m.moment_z_rms = m.moment_z_peak = m.moment_z_pred_rms = m.moment_z_peak_all_phases = nan;
     m.angle_min.fill(nan), m.angle_max.fill(nan), m.angle_range.fill(nan);
     m.shoulder_stride_amp.fill(nan), m.shoulder_step_amp.fill(nan);
     m.stride_frequency_Hz = nan;
@@ -186,6 +187,7 @@ void ArmSwingAccumulator::fillSteadyState(ArmSwingMetrics& m) const {
   m.moment_z_rms = mz_count_ ? std::sqrt(mz_sum2_ / mz_count_) : nan;
   m.moment_z_pred_rms = mz_count_ ? std::sqrt(mz_pred_sum2_ / mz_count_) : nan;
   m.moment_z_peak = mz_count_ ? mz_peak_ : nan;
+  m.moment_z_peak_all_phases = stance_ticks_[0] + stance_ticks_[1] ? mz_peak_all_ : nan;
   m.momentum = momentum_.result();
 }
 

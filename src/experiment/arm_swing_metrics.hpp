@@ -62,6 +62,10 @@ struct ArmSwingMetrics {
   double moment_z_rms = 0.0, moment_z_peak = 0.0;
   // The controller's predicted stance moment in single support, RMS.
   double moment_z_pred_rms = 0.0;
+  // Peak |measured vertical moment about the sole centre| of either foot over the steady-state
+  // ticks it stands on (vertical force ≥ kStanceForceMin_N), single and double support alike:
+  // the transfers' moments included (control.foot_moment_phases), N·m.
+  double moment_z_peak_all_phases = 0.0;
   // Stance-foot yaw slip over the whole walk: the largest turn about W z of a stance foot during
   // one single support, and the sum over all single supports, deg.
   double yaw_slip_max = 0.0, yaw_slip_total = 0.0;
@@ -106,7 +110,7 @@ class ArmSwingAccumulator {
   // Time (s) and step index of the last tick added.
   double last_time_ = 0.0;
   int last_step_seen_ = 0;
-  double mz_sum2_ = 0.0, mz_peak_ = 0.0, mz_pred_sum2_ = 0.0;
+  double mz_sum2_ = 0.0, mz_peak_ = 0.0, mz_pred_sum2_ = 0.0, mz_peak_all_ = 0.0;
   long mz_count_ = 0;
   // Peak |free moment| per foot over its steady-state stance, N·m, and the ticks it stood.
   std::array<double, 2> free_peak_{0.0, 0.0};

@@ -25,6 +25,10 @@ class ConfigError : public std::runtime_error {
 // and the null space (the arms) cancels the rest.
 enum class FootMomentMode { Free, Zero, Limit, Share };
 
+// control.foot_moment_phases: single (the paper's: the moment condition acts in single support)
+// or all (also in double support, on both feet's vertical moments; wbc::FootMomentPolicy).
+enum class FootMomentPhases { Single, All };
+
 // gait.type: which standing crouch the walk starts from. The plan itself is the same for both
 // (ZMP preview control; the presets differ by their timing keys): the standing pelvis is set low
 // enough that the rear knee keeps 3% of its length at toe-off with the pelvis a whole step length
@@ -127,6 +131,8 @@ struct Config {
     double foot_moment_limit = 5.0;
     // control.foot_moment_share: the share of the moment the foot keeps for `share`, 0..1.
     double foot_moment_share = 0.5;
+    // control.foot_moment_phases: single | all.
+    FootMomentPhases foot_moment_phases = FootMomentPhases::Single;
     // control.chest_yaw: hold | free.
     ChestYaw chest_yaw = ChestYaw::Hold;
     // control.task_kp: task stiffness, 1/s^2.

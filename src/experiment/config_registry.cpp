@@ -54,6 +54,12 @@ const std::vector<std::string>& choiceNames(HipHeight) {
   return names;
 }
 
+// Choice names of FootMomentPhases, in enumerator order.
+const std::vector<std::string>& choiceNames(FootMomentPhases) {
+  static const std::vector<std::string> names{"single", "all"};
+  return names;
+}
+
 // Choice names of ChestYaw, in enumerator order.
 const std::vector<std::string>& choiceNames(ChestYaw) {
   static const std::vector<std::string> names{"hold", "free"};
@@ -137,7 +143,7 @@ std::vector<Key> bodyAndGaitKeys() {
       {"body.sex", field<&Config::body, &BodyParams::sex>(),
        {}, choiceNames(model::Sex{}), "", "de Leva table rows"},
       {"gait.type", field<&Config::gait, &G::type>(),
-       {}, choiceNames(GaitType{}), "", "crouch: pelvis lead 1|0.75 step"},
+       {}, choiceNames(GaitType{}), "", "crouch: pelvis lead 1|.75 step"},
       {"gait.speed", field<&Config::gait, &G::speed>(),
        closed(0, 2.0), {}, "m/s", "sets step and period (0: off)"},
       {"gait.steps", field<&Config::gait, &G::steps>(),
@@ -207,6 +213,8 @@ std::vector<Key> otherKeys() {
        closed(0, 1000), {}, "N*m", "|m_z| bound for `limit`"},
       {"control.foot_moment_share", field<&Config::control, &C::foot_moment_share>(),
        closed(0, 1), {}, "", "share of m_z kept (`share`)"},
+      {"control.foot_moment_phases", field<&Config::control, &C::foot_moment_phases>(),
+       {}, choiceNames(FootMomentPhases{}), "", "m_z held: single | all support"},
       {"control.chest_yaw", field<&Config::control, &C::chest_yaw>(),
        {}, choiceNames(ChestYaw{}), "", "chest yaw: task | null space"},
       {"control.task_kp", field<&Config::control, &C::task_kp>(),
@@ -220,7 +228,7 @@ std::vector<Key> otherKeys() {
       {"control.shoulder_flex_kp", field<&Config::control, &C::shoulder_flex_kp>(),
        negativeOrOpenLow(0, 1e4), {}, "1/s^2", "shoulder flexion posture"},
       {"control.shoulder_kp", field<&Config::control, &C::shoulder_kp>(),
-       negativeOrOpenLow(0, 1e4), {}, "1/s^2", "shoulder add./rot. posture"},
+       negativeOrOpenLow(0, 1e4), {}, "1/s^2", "shoulder add/rot posture"},
       {"control.elbow_kp", field<&Config::control, &C::elbow_kp>(),
        negativeOrOpenLow(0, 1e4), {}, "1/s^2", "elbow posture"},
       {"arms.task", field<&Config::arms, &A::task>(),

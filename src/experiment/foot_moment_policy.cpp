@@ -13,6 +13,7 @@ wbc::FootMomentPolicy footMomentPolicy(const Config::Control& control) {
     policy.limit_Nm = std::numeric_limits<double>::infinity();
     policy.share = control.foot_moment_share;
   }
+  policy.double_support = control.foot_moment_phases == FootMomentPhases::All;
   return policy;
 }
 

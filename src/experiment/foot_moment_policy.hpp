@@ -1,6 +1,6 @@
-// The controller's foot-moment policy for a config's control.foot_moment, foot_moment_limit and
-// foot_moment_share, and the arm joints' posture stiffness: one translation, used by the walk and
-// the live viewer.
+// The controller's foot-moment policy for a config's control.foot_moment, foot_moment_limit,
+// foot_moment_share and foot_moment_phases, and the arm joints' posture stiffness: one
+// translation, used by the walk and the live viewer.
 #pragma once
 
 #include <string>
@@ -11,7 +11,8 @@
 namespace armswing::experiment {
 
 // free: not limited; zero: limited to 0 N·m; limit: limited to control.foot_moment_limit N·m;
-// share: the foot keeps control.foot_moment_share of its free moment, unbounded.
+// share: the foot keeps control.foot_moment_share of its free moment, unbounded. With
+// control.foot_moment_phases=all the condition also holds in double support.
 wbc::FootMomentPolicy footMomentPolicy(const Config::Control& control);
 
 // The posture stiffness (1/s²) that control.shoulder_flex_kp, shoulder_kp or elbow_kp gives the

@@ -311,7 +311,8 @@ std::string toJson(const RunSummary& s) {
       {"corr_shoulder_same_hip",
        {{"left_vs_hip_left", measure(a.corr_shoulder_l_hip_l)}, {"right_vs_hip_right", measure(a.corr_shoulder_r_hip_r)}}},
       {"stance_moment_z_Nm",
-       {{"rms", measure(a.moment_z_rms)}, {"peak", measure(a.moment_z_peak)}, {"rms_predicted", measure(a.moment_z_pred_rms)}}}};
+       {{"rms", measure(a.moment_z_rms)}, {"peak", measure(a.moment_z_peak)}, {"rms_predicted", measure(a.moment_z_pred_rms)},
+         {"peak_all_phases", measure(a.moment_z_peak_all_phases)}}}};
   j["steady_state"]["joint_range_deg"] = angleJson(a.angle_range);
   j["steady_state"]["joint_min_deg"] = angleJson(a.angle_min);
   j["steady_state"]["joint_max_deg"] = angleJson(a.angle_max);

@@ -69,7 +69,11 @@ struct ModeWorkspace {
   Eigen::VectorXd g;        // stance-foot m_z functional of J̄_cᵀSᵀ (k)
   Eigen::VectorXd tmp_k;    // scratch k
   Eigen::VectorXd lambda;
-  Eigen::VectorXd mz_weights;  // m_z = w·λ for the stance contact (c)
+  Eigen::VectorXd mz_weights;  // the moment level's m_z = w·λ (c; see momentWeights)
+  // True on a tick whose mz_weights are both feet's total about the load-weighted point.
+  bool mz_total = false;
+  // The moment level's bound on |m_z| this tick, N·m (see momentWeights).
+  double mz_bound = 0.0;
   Eigen::MatrixXd Jsite;    // scratch 6×n
 
   // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (R (J T)ᵀ)ᵀ (R x); x, out, tmp_k distinct.
@@ -246,7 +250,7 @@ void WholeBodyController::momentLevel(ModeWorkspace& w) {
   const double gPhig = w.g.dot(w.tmp_k);
   const double m_z_task = w.mz_weights.dot(cs.lambdaDrift()) - w.g.dot(w.tau_task);
   const double m_z_free = m_z_task - w.G.dot(w.tau_post);
-  const double m_d = std::clamp(moment_policy_.share * m_z_free, -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
+  const double m_d = std::clamp(moment_policy_.share * m_z_free, -w.mz_bound, w.mz_bound);
   result_.m_z_task = m_z_task;
   // Relative test (an absolute one depends on the body's mass and size): N* is a Φ⁻¹-orthogonal
   // projector (Φ⁻¹N* = Φ⁻¹ − J*ᵀΛ*J* is symmetric), so GΦ⁻¹Gᵀ / gΦ⁻¹gᵀ ∈ [0, 1] is the share of
@@ -261,6 +265,44 @@ void WholeBodyController::momentLevel(ModeWorkspace& w) {
     w.tau_null = w.tau_post;
     result_.moment_level_dropped = true;
   }
+}
+
+bool WholeBodyController::momentWeights(ModeWorkspace& w, const TaskReference& ref) {
+  const ContactSpace& cs = w.cs;
+  w.mz_total = false;
+  w.mz_bound = moment_policy_.limit_Nm;
+  // Single support: the stance contact's m_z; the level acts when it carries a moment (a point
+  // contact carries none).
+  if (w.stance_foot >= 0) {
+    momentZWeights(robot_, cs.contacts()[0], w.mz_weights);
+    return moment_policy_.limited && cs.contacts()[0].type != ContactType::Point3;
+  }
+  if (!moment_policy_.limited || !moment_policy_.double_support) return false;
+  // Double support: M = Σ_i [m_z,i + ((p_i − p_load) × f_i)_z], both feet's vertical moment about
+  // the load-weighted point. Internal wrenches balance on the base, so no load distribution
+  // changes M: only motion does, as in single support. What the feet carry beyond their own
+  // bounded moments is a couple of opposed horizontal forces, which the lighter foot's friction
+  // must hold: M is bounded by limit + μ_c min(s_L, s_R) m g |p_L − p_R|_xy (μ_c =
+  // kCoupleFriction), the paper's bound at touch-down and lift-off and a person's couple between.
+  const double share_left = std::clamp(ref.load_share_left, 0.0, 1.0);
+  Eigen::Vector3d p_W_load = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 2; ++i) {
+    const double share = w.foot_of_contact[i] == 0 ? share_left : 1.0 - share_left;
+    p_W_load += share * robot_.p_W_site(cs.contacts()[i].site);
+  }
+  const Eigen::Vector3d d_W_feet = robot_.p_W_site(cs.contacts()[0].site) - robot_.p_W_site(cs.contacts()[1].site);
+  w.mz_bound += kCoupleFriction * std::min(share_left, 1.0 - share_left) * robot_.totalMass() * kGravity *
+                d_W_feet.head<2>().norm();
+  for (int i = 0; i < 2; ++i) {
+    const Contact& ct = cs.contacts()[i];
+    const int row = cs.rowOffset(i);
+    momentZWeights(robot_, ct, w.mz_weights.segment(row, contactRows(ct.type)));
+    const Eigen::Vector3d d_W = robot_.p_W_site(ct.site) - p_W_load;
+    w.mz_weights[row] -= d_W.y();  // (d × f)_z = d_x f_y − d_y f_x
+    w.mz_weights[row + 1] += d_W.x();
+  }
+  w.mz_total = true;
+  return true;
 }
 
 ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& ref) {
@@ -286,13 +328,29 @@ ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskRe
     weight.segment(row + 3, rows - 3).setConstant(1.0 / ((share + 0.05) * (share + 0.05)));
   }
   const MatrixZ WZ = weight.asDiagonal() * Z;
-  const MatrixZ H = Z.transpose() * WZ;
+  MatrixZ H = Z.transpose() * WZ;
+  VectorC rhs = WZ.transpose() * residual;
+  if (w.mz_total) {
+    // Each foot's vertical moment a_i·λ to its load share of the total within the policy's bound
+    // (the rest is the feet's couple; y cannot change the total): the penalty
+    // κ (a_iᵀ(λ − Z y) − share_i clamp(M, ±limit))² added to the weighted residual.
+    const double m_z_total = std::clamp(w.mz_weights.dot(w.lambda), -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
+    for (int i = 0; i < 2; ++i) {
+      const Contact& ct = cs.contacts()[i];
+      const double share = w.foot_of_contact[i] == 0 ? share_left : 1.0 - share_left;
+      VectorC a = VectorC::Zero(c);
+      momentZWeights(robot_, ct, a.segment(cs.rowOffset(i), contactRows(ct.type)));
+      const VectorC Zt_a = Z.transpose() * a;
+      H.noalias() += kFootMomentTargetWeight * Zt_a * Zt_a.transpose();
+      rhs += kFootMomentTargetWeight * (a.dot(w.lambda) - share * m_z_total) * Zt_a;
+    }
+  }
   // H ⪰ Zᵀ diag(min weight) Z with min weight ≥ 0.9 for finite inputs, so it fails only on a
   // non-finite load share or sole position, or on contacts absurdly far apart.
-  if (!H.allFinite() || !residual.allFinite()) return ControlStatus::NonFinite;
+  if (!H.allFinite() || !rhs.allFinite()) return ControlStatus::NonFinite;
   const Eigen::LLT<MatrixZ> llt_H(H);  // bounded size: no allocation
   if (!wellConditioned(llt_H, ContactSpace::conditionTolerance())) return ControlStatus::SingularContact;
-  const VectorC y = llt_H.solve(WZ.transpose() * residual);
+  const VectorC y = llt_H.solve(rhs);
   // τ_int = (J_cᵀ Z y) on the actuated joints.
   const VectorC Zy = Z * y;
   result_.tau.noalias() += cs.Jc().rightCols(k_).transpose() * Zy;
@@ -319,7 +377,7 @@ void WholeBodyController::finishTorque(ModeWorkspace& w) {
                                          robot_.p_W_site(sole_sites_[foot]));
   }
   result_.m_z_pred = 0.0;
-  if (w.stance_foot >= 0) {
+  if (w.stance_foot >= 0 || w.mz_total) {
     result_.m_z_pred = w.mz_weights.dot(w.lambda);
     if (!moment_policy_.limited) result_.m_z_task = result_.m_z_pred;
   }
@@ -358,9 +416,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
 
   postureTorque(w);
   result_.m_z_task = 0.0;
-  // The moment level acts when one foot carries a moment (a point contact carries none).
-  if (w.stance_foot >= 0) momentZWeights(robot_, cs.contacts()[0], w.mz_weights);
-  if (w.stance_foot >= 0 && cs.contacts()[0].type != ContactType::Point3 && moment_policy_.limited) {
+  if (momentWeights(w, ref)) {
     momentLevel(w);
   } else {
     w.tau_null = w.tau_post;

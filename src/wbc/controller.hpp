@@ -26,7 +26,8 @@ struct Gains {
   double posture_kp = 25.0, posture_kd = 10.0;
 };
 
-// Treatment of the stance foot's vertical (world z) reaction moment in single support.
+// Treatment of the stance foot's vertical (world z) reaction moment in single support and, when
+// `double_support`, of both feet's vertical moments in double support.
 struct FootMomentPolicy {
   // False: the moment is free (no constraint level).
   bool limited = false;
@@ -36,6 +37,14 @@ struct FootMomentPolicy {
   // limited, 0..1: m_d = clamp(share · m_z,free, ±limit_Nm). 1 with a bound is the paper's `limit`;
   // below 1 with an infinite bound the null space cancels the rest, (1 − share) · m_z,free.
   double share = 1.0;
+  // True (control.foot_moment_phases=all): when limited, each foot's own vertical moment is also
+  // held in double support. The load distribution (internal wrenches, which move no acceleration)
+  // gives each foot its load share of the feet's total vertical moment M about the load-weighted
+  // point p_W_load = s_L p_W_siteL + (1 − s_L) p_W_siteR (s_L: TaskReference::load_share_left),
+  // clamped to the bound, and the rest to a couple of opposed horizontal forces; the moment level
+  // bounds M by what that couple can carry (WholeBodyController::momentWeights). False: the
+  // paper's single support only.
+  bool double_support = false;
 };
 
 // What the controller is asked for on one tick (make one with WholeBodyController::makeReference).
@@ -63,7 +72,9 @@ struct ControlResult {
   // Predicted contact wrench per foot [f (N); m (N·m) about its sole site], W; zero when airborne.
   std::array<Eigen::Matrix<double, 6, 1>, 2> wrench_pred;
   // Stance-foot vertical moment (W z, about its contact site) of the task torque alone, and after
-  // the constraint, N·m; zero unless exactly one foot is in contact.
+  // the constraint, N·m; zero unless exactly one foot is in contact, or, with
+  // FootMomentPolicy::double_support and two feet in contact, both feet's total vertical moment
+  // about the load-weighted point.
   double m_z_task = 0.0, m_z_pred = 0.0;
   // Error norm per task of the stack (m or rad; 0 for a task inactive this tick).
   Eigen::VectorXd task_error;
@@ -72,8 +83,8 @@ struct ControlResult {
   // Smallest over largest pivot of Λ*⁻¹'s pivoted Cholesky (LDLT) this tick, dimensionless; 0 if
   // the contact space failed first (see taskPivotTolerance()).
   double task_pivot_ratio = 0.0;
-  // True on a tick where the moment level was wanted (one foot in contact, Sole6 or Line5, policy
-  // limited) but dropped
+  // True on a tick where the moment level was wanted (one foot in contact, Sole6 or Line5, or two
+  // with FootMomentPolicy::double_support; policy limited) but dropped
   // because G Φ⁻¹ Gᵀ was negligible (the torques cannot change m_z outside the tasks).
   bool moment_level_dropped = false;
   // Per actuated joint (k): 1 if the joint is inside its range_margin of a range limit on this
@@ -153,10 +164,16 @@ class WholeBodyController {
   void buildTasks(ModeWorkspace& w, const TaskReference& ref);
   // The posture torque τ_post = Φ⁺(q̈_post − c_s) (controller-math.md §4) with range keeping.
   void postureTorque(ModeWorkspace& w);
-  // The foot-moment level (eqs. 13-17) into w.tau_null, when one foot carries a moment.
+  // The foot-moment level (eqs. 13-17) into w.tau_null for the moment m_z = w.mz_weights·λ.
   void momentLevel(ModeWorkspace& w);
+  // Fills w.mz_weights (c) with the moment level's functional for this tick and returns true when
+  // the level acts: the stance contact's m_z in single support, or both feet's total m_z about the
+  // load-weighted point in double support (FootMomentPolicy::double_support).
+  bool momentWeights(ModeWorkspace& w, const TaskReference& ref);
   // Adds an internal-force torque that moves the load toward the desired share when both feet
-  // are in contact. Returns Ok, or why its normal matrix could not be factored (τ is then unchanged).
+  // are in contact (and, with FootMomentPolicy::double_support, each foot's vertical moment to its
+  // load share of the total). Returns Ok, or why its normal matrix could not be factored (τ is
+  // then unchanged).
   ControlStatus distributeLoad(ModeWorkspace& w, const TaskReference& ref);
   // Clips τ to the limits and fills the predicted wrenches.
   void finishTorque(ModeWorkspace& w);
@@ -171,6 +188,14 @@ class WholeBodyController {
   static constexpr double kLimitStiffness = 400.0, kLimitDamping = 40.0;
   // The moment level is dropped when G Φ⁻¹ Gᵀ < this × g Φ⁻¹ gᵀ (dimensionless; see compute()).
   static constexpr double kMomentAuthorityTolerance = 1e-12;
+  // Weight of each foot's vertical-moment target in the double-support load distribution with
+  // FootMomentPolicy::double_support, 1/(N·m)²: 10⁶ times a loaded foot's other moment rows, so
+  // the target holds to about 10⁻⁶ of the force residual (a penalty in place of a constraint).
+  static constexpr double kFootMomentTargetWeight = 1e6;
+  // Share of the lighter foot's vertical load its horizontal force may take for the feet's couple
+  // in double support with FootMomentPolicy::double_support (a friction coefficient well inside
+  // the floor's), dimensionless; and gravity, m/s².
+  static constexpr double kCoupleFriction = 0.2, kGravity = 9.81;
   Gains gains_;
   // Posture stiffness (1/s²) and damping (1/s) per actuated joint (k): Gains' unless set per joint.
   Eigen::VectorXd posture_kp_, posture_kd_;

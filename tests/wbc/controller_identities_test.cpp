@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 
 #include "../support/contact_sets.hpp"
 #include "../support/human_fixture.hpp"
@@ -193,6 +194,75 @@ TEST_P(MomentIdentities, ConstraintHoldsMomentAndKeepsTasks) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SingleContact, MomentIdentities, ::testing::ValuesIn(test::kSingleContactSets), setName);
+
+class DoubleSupportMoment : public ::testing::TestWithParam<std::string> {};
+
+// control.foot_moment_phases=all with both feet in contact: each foot's own vertical moment is held
+// at its load share of the limit, the tasks are met as with the moment free, and the feet's total
+// vertical moment about the load-weighted point stays within what the couple may carry.
+TEST_P(DoubleSupportMoment, EachFootsMomentHeldAndTasksKept) {
+  ControllerRig rig(GetParam());
+  const wbc::ContactSpace& cs = rig.ctrl->contactSpace(rig.ref.contacts);
+  ASSERT_EQ(cs.contacts().size(), 2u);
+  // Each contact's m_z = a_i·λ about its own site, and the total M about p_load.
+  const auto footMoments = [&](const Eigen::VectorXd& lambda, double share_left, double& total) {
+    std::array<double, 2> m_z{};
+    Eigen::Vector3d p_load = Eigen::Vector3d::Zero(), p[2];
+    std::array<double, 2> share{};
+    for (int i = 0; i < 2; ++i) {
+      p[i] = rig.view.p_W_site(cs.contacts()[i].site);
+      share[i] = rig.ref.contacts[0] == cs.contacts()[i] ? share_left : 1.0 - share_left;
+      p_load += share[i] * p[i];
+    }
+    total = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      const int rows = wbc::contactRows(cs.contacts()[i].type), row = cs.rowOffset(i);
+      Eigen::VectorXd a(rows);
+      wbc::momentZWeights(rig.view, cs.contacts()[i], a);
+      m_z[i] = a.dot(lambda.segment(row, rows));
+      const Eigen::Vector3d f = lambda.segment<3>(row);
+      total += m_z[i] + (p[i] - p_load).cross(f).z();
+    }
+    return m_z;
+  };
+  const double weight = rig.view.totalMass() * 9.81;
+  const double feet_apart =
+      (rig.view.p_W_site(cs.contacts()[0].site) - rig.view.p_W_site(cs.contacts()[1].site)).head<2>().norm();
+  for (double share_left : {0.5, 0.05}) {
+    rig.ref.load_share_left = share_left;
+    rig.ctrl->setFootMomentPolicy({false, 0.0});
+    const wbc::ControlResult& free = rig.ctrl->compute(rig.ref);
+    ASSERT_EQ(free.status, wbc::ControlStatus::Ok);
+    const Eigen::VectorXd xdd_free = rig.taskAcceleration(free.tau);
+    Eigen::VectorXd qdd, lambda;
+    rig.solveKkt(free.tau, qdd, lambda);
+    double total_free = 0.0;
+    const std::array<double, 2> m_free = footMoments(lambda, share_left, total_free);
+    for (double limit : {0.0, 2.0}) {
+      rig.ctrl->setFootMomentPolicy({true, limit, 1.0, true});
+      const wbc::ControlResult& res = rig.ctrl->compute(rig.ref);
+      ASSERT_EQ(res.status, wbc::ControlStatus::Ok);
+      rig.solveKkt(res.tau, qdd, lambda);
+      double total = 0.0;
+      const std::array<double, 2> m_z = footMoments(lambda, share_left, total);
+      const double bound = limit + 0.2 * std::min(share_left, 1.0 - share_left) * weight * feet_apart;
+      EXPECT_LE(std::abs(total), bound + 1e-7) << "share " << share_left << " limit " << limit;
+      EXPECT_NEAR(total, res.m_z_pred, 1e-7);
+      for (int i = 0; i < 2; ++i) {
+        const double share = rig.ref.contacts[0] == cs.contacts()[i] ? share_left : 1.0 - share_left;
+        EXPECT_LE(std::abs(m_z[i]), share * limit + 1e-3) << "contact " << i << " share " << share_left;
+      }
+      EXPECT_LT((rig.taskAcceleration(res.tau) - xdd_free).norm(), 1e-7 * (1 + xdd_free.norm()));
+    }
+    // Not vacuous: with the moment free the feet's moments are far from zero here (a point
+    // contact carries none), and the total is beyond the bound at the lopsided share.
+    EXPECT_GT(std::max(std::abs(m_free[0]), std::abs(m_free[1])), 1.0) << "share " << share_left;
+    if (share_left < 0.1) EXPECT_GT(std::abs(total_free), 0.2 * 0.05 * weight * feet_apart);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoContacts, DoubleSupportMoment, ::testing::Values("Double", "HeelFlat", "ToeHeel", "PointFlat"),
+                         setName);
 
 }  // namespace
 }  // namespace armswing

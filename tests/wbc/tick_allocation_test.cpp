@@ -71,15 +71,17 @@ TEST(TickAllocation, EveryContactSetTickAllocatesNothing) {
   const auto ctrl = test::makePaperController(view, frames, q_nom, Eigen::VectorXd::Constant(m->nu, 1e9),
                                               Eigen::VectorXd::Zero(m->nu));
   for (const std::string& name : test::kAllContactSets) {
-    for (bool limited : {false, true}) {
-      ctrl->setFootMomentPolicy({limited, 0.0});
+    for (int policy = 0; policy < 3; ++policy) {
+      // Free; zero in single support; zero in every phase (control.foot_moment_phases=all).
+      const bool limited = policy > 0;
+      ctrl->setFootMomentPolicy({limited, 0.0, 1.0, policy == 2});
       view.update(f.data->qpos, f.data->qvel);
       const wbc::TaskReference ref = test::holdReference(*ctrl, view, frames, test::contactSetNamed(frames, name));
       ASSERT_EQ(ctrl->compute(ref).status, wbc::ControlStatus::Ok) << name;
       const long before = g_allocations.load();
       view.update(f.data->qpos, f.data->qvel);
       const wbc::ControlResult& res = ctrl->compute(ref);
-      EXPECT_EQ(g_allocations.load() - before, 0) << name << (limited ? " zero moment" : " free moment");
+      EXPECT_EQ(g_allocations.load() - before, 0) << name << " policy " << policy;
       EXPECT_EQ(res.status, wbc::ControlStatus::Ok) << name;
     }
   }
