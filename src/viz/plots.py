@@ -337,6 +337,8 @@ def walk_title(walk):
         parts.append(f"stance-foot $|m_z|$ ≤ {walk.config.get('control.foot_moment_limit', '?')} N·m")
     elif mode:
         parts.append(f"stance-foot moment {mode}")
+    if mode not in ("", "free") and walk.config.get("control.foot_moment_phases") == "all":
+        parts.append("in double support too")
     title = ", ".join(parts)
     if walk.summary.get("fell"):
         t = walk.summary.get("fall_time")
@@ -543,8 +545,11 @@ def draw_stance_moment(ax, walk, intervals):
     ss = steady_state(walk)
     if ss and isinstance(ss.get("stance_moment_z_Nm"), dict):
         m = ss["stance_moment_z_Nm"]
-        margin_note(ax, f"steady state, stance foot:\nRMS $|m_z|$ {m.get('rms', math.nan):.3g} N·m\n"
-                        f"peak $|m_z|$ {m.get('peak', math.nan):.3g} N·m")
+        note = (f"steady state, stance foot:\nRMS $|m_z|$ {m.get('rms', math.nan):.3g} N·m\n"
+                f"peak $|m_z|$ {m.get('peak', math.nan):.3g} N·m")
+        if m.get("peak_all_phases") is not None:
+            note += f"\nboth feet, all phases:\npeak $|m_z|$ {m['peak_all_phases']:.3g} N·m"
+        margin_note(ax, note)
 
 
 # The stance foot's measured vertical (yaw) reaction moment against time.
