@@ -43,10 +43,10 @@ using armswing::cli::kExitInterrupted;
 
 // `armswing walk`: one walk from a config.
 int cmdWalk(const std::string& config_path, const std::vector<std::string>& sets, const std::string& out_dir,
-            bool force) {
+            bool force, const std::string& plan_cache_dir) {
   const experiment::Config config = experiment::loadConfig(config_path, sets);
   const bool tty = ::isatty(STDERR_FILENO);
-  const experiment::RunSummary s = experiment::runWalk(config, out_dir, tty, force);
+  const experiment::RunSummary s = experiment::runWalk(config, out_dir, tty, force, plan_cache_dir);
   std::printf("%s: %s%s%s\n", out_dir.c_str(), s.status.c_str(), s.reason.empty() ? "" : " — ", s.reason.c_str());
   if (s.status == "infeasible") return 1;
   std::printf("  steps %d/%d, distance %.3f m (planned %.3f m), sim %.2f s in %.2f s wall\n", s.steps_completed,
@@ -375,6 +375,8 @@ struct CommandLine {
   std::vector<double> keyframe_times;
   std::vector<std::string> sets;
   bool force = false;
+  // walk --plan-cache: where plans are kept between walks (empty: none).
+  std::string plan_cache_dir;
   std::string reproduce_out = "runs/reproduce", config_dir = ARMSWING_CONFIG_DIR;
   int jobs = 0;
   bool no_report = false;
@@ -404,6 +406,9 @@ void addRunCommands(CLI::App& app, CommandLine& c, const std::string& keys_help)
   c.walk->add_flag("--force", c.force,
                    "Walk a plan whose dry-run centre of pressure leaves the feet (without it such a plan is not walked: "
                    "exit 1, status 'infeasible')");
+  c.walk->add_option("--plan-cache", c.plan_cache_dir,
+                     "Keep the corrected plan in DIR and reuse one kept there by a walk that differs only in keys "
+                     "the plan does not depend on (ground, perturb, foot moment, arm posture gains)");
   c.walk->footer(keys_help);
 
   c.model = app.add_subcommand("model", "Write the human model as MJCF (loads in mujoco-simulate)");
@@ -531,7 +536,7 @@ int main(int argc, char** argv) {
   if (const auto status = armswing::cli::parseCommandLine(app, argc, argv)) return *status;
 
   return armswing::cli::runCommand("armswing", [&] {
-    if (*c.walk) return cmdWalk(c.config_path, c.sets, c.out_dir, c.force);
+    if (*c.walk) return cmdWalk(c.config_path, c.sets, c.out_dir, c.force, c.plan_cache_dir);
     if (*c.model) return cmdModel(c.sets, c.model_out, c.keyframes_run, c.keyframe_times);
     if (*c.reproduce) return cmdReproduce(c.config_dir, c.reproduce_out, c.jobs, !c.no_report);
     if (*c.report) return cmdReport(c.report_dir, !c.report_no_video);

@@ -291,7 +291,8 @@ std::string toJson(const RunSummary& s) {
                {"cop_outside_tolerance_m", kPlanCopTolerance},
                {"dry_run_failure", s.plan_failure},
                {"infeasible", s.plan_infeasible},
-               {"walked_with_force", s.plan_forced}};
+               {"walked_with_force", s.plan_forced},
+               {"from_cache", s.plan_from_cache}};
   j["sim_time"] = s.sim_time;
   j["wall_time"] = s.wall_time;
   const ArmSwingMetrics& a = s.arm_swing;
@@ -326,10 +327,11 @@ std::string toJson(const RunSummary& s) {
   return j.dump(2) + "\n";
 }
 
-RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress, bool force) {
+RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress, bool force,
+                   const std::string& plan_cache_dir) {
   const auto wall_start = std::chrono::steady_clock::now();
   sim::takeMujocoWarnings();
-  WalkSession session(config);
+  WalkSession session(config, plan_cache_dir);
   const std::string infeasible = session.planInfeasibility();
   const fs::path staging = makeStaging(out_dir);
   RunSummary s;
@@ -338,6 +340,7 @@ RunSummary runWalk(const Config& config, const std::string& out_dir, bool progre
   s.plan_cop_error = session.planCheck().cop_error_max_m;
   s.plan_cop_outside = session.planCheck().cop_outside_max_m;
   s.plan_failure = session.planCheck().failure;
+  s.plan_from_cache = session.planFromCache();
   s.plan_infeasible = infeasible;
   const int nu = session.world().model()->nu;
   for (int i = 0; i < nu; ++i) {

@@ -45,6 +45,8 @@ struct RunSummary {
   // Why the plan is infeasible (empty if it is not), and whether it was walked anyway (--force).
   std::string plan_infeasible;
   bool plan_forced = false;
+  // True when the plan came from the plan cache (plan_cache.hpp) instead of this walk's dry runs.
+  bool plan_from_cache = false;
   // Simulated time and wall-clock time, s.
   double sim_time = 0.0, wall_time = 0.0;
   // Arm swing, stance moment and yaw slip (steady state; see arm_swing_metrics.hpp).
@@ -56,8 +58,9 @@ struct RunSummary {
 // Runs the walk described by `config`, writing the run directory `out_dir` (created; an existing
 // run directory there is replaced). `progress`: print a progress line to stderr. A plan the feet
 // cannot carry is not walked (status "infeasible": config.yaml and summary.json only) unless
-// `force`.
-RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress, bool force = false);
+// `force`. `plan_cache_dir`: where plans are kept between walks that share them (empty: none).
+RunSummary runWalk(const Config& config, const std::string& out_dir, bool progress, bool force = false,
+                   const std::string& plan_cache_dir = "");
 
 // The summary as JSON text.
 std::string toJson(const RunSummary& summary);

@@ -1,5 +1,6 @@
 #include "experiment/studies.hpp"
 
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -7,6 +8,7 @@
 #include "experiment/batch.hpp"
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
+#include "experiment/plan_cache.hpp"
 #include "experiment/study_points.hpp"
 #include "experiment/study_table.hpp"
 
@@ -71,28 +73,34 @@ ordered_json claimsFor(const ordered_json& free, const ordered_json& zero) {
 
 nlohmann::json reproduce(const std::string& config_dir, const std::string& out_dir, int parallel, bool progress) {
   const std::vector<std::string> gaits = {"static", "dynamic"}, conditions = {"free", "zero"};
+  // Every free walk first: each zero walk then finds its gait's plan in the plan cache (the foot
+  // moment is a key the plan does not depend on), so the four walks plan twice. Job of (gait g,
+  // condition c): c · gaits + g.
   std::vector<BatchJob> jobs;
-  for (const std::string& gait : gaits) {
-    const std::string path = (fs::path(config_dir) / (gait + ".yaml")).string();
-    for (const std::string& cond : conditions) {
+  const std::string plan_cache = (fs::path(out_dir) / kPlanCacheDir).string();
+  for (const std::string& cond : conditions) {
+    for (const std::string& gait : gaits) {
+      const std::string path = (fs::path(config_dir) / (gait + ".yaml")).string();
       const std::string set = "control.foot_moment=" + cond;
       loadConfig(path, {set});  // bad presets stop here, before any walk
-      jobs.push_back({gait + "_" + cond, {"--config", path, "--set", set}, (fs::path(out_dir) / (gait + "_" + cond)).string()});
+      jobs.push_back({gait + "_" + cond, {"--config", path, "--set", set, "--plan-cache", plan_cache},
+                      (fs::path(out_dir) / (gait + "_" + cond)).string()});
     }
   }
   fs::create_directories(out_dir);
   const std::vector<int> status = runBatch(jobs, parallel, (fs::path(out_dir) / "logs").string(), progress);
   ordered_json comparison;
   comparison["steady_state"] = "steps 3 to N-2 (the first two and the last two steps excluded)";
-  size_t i = 0;
-  for (const std::string& gait : gaits) {
+  for (size_t gi = 0; gi < gaits.size(); ++gi) {
+    const std::string& gait = gaits[gi];
     ordered_json g;
-    for (const std::string& cond : conditions) {
+    for (size_t ci = 0; ci < conditions.size(); ++ci) {
+      const std::string& cond = conditions[ci];
+      const size_t i = ci * gaits.size() + gi;
       g[cond] = runMetrics(jobs[i].out_dir, status[i]);
       g[cond]["peak_torque_Nm"] = fs::exists(fs::path(jobs[i].out_dir) / "summary.json")
                                       ? readSummary(jobs[i].out_dir)["peak_torque_Nm"]
                                       : nlohmann::json(nullptr);
-      ++i;
     }
     g["claims"] = claimsFor(g["free"], g["zero"]);
     comparison[gait] = g;

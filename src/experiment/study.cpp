@@ -1,5 +1,6 @@
 #include "experiment/study.hpp"
 
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include "experiment/batch.hpp"
 #include "experiment/config.hpp"
 #include "experiment/interrupt.hpp"
+#include "experiment/plan_cache.hpp"
 #include "experiment/slurm_array.hpp"
 #include "experiment/study_table.hpp"
 
@@ -129,6 +131,8 @@ std::vector<BatchJob> pendingWalks(const StudyRequest& request, const std::vecto
     BatchJob job{points[i].point.id, {}, run_dir.string()};
     if (!request.config_path.empty()) job.args = {"--config", request.config_path};
     for (const std::string& s : points[i].sets) job.args.insert(job.args.end(), {"--set", s});
+    // Points that differ only in keys the plan does not depend on walk one plan, planned once.
+    job.args.insert(job.args.end(), {"--plan-cache", (fs::path(request.out_dir) / kPlanCacheDir).string()});
     job_of[i] = static_cast<int>(jobs.size());
     jobs.push_back(job);
   }

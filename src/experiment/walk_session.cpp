@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "experiment/foot_moment_policy.hpp"
+#include "experiment/plan_cache.hpp"
 
 namespace armswing::experiment {
 
@@ -23,7 +24,8 @@ double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
 }  // namespace
 
-WalkSession::WalkSession(const Config& config) : config_(config), human_(model::buildHumanModel(config.body)) {
+WalkSession::WalkSession(const Config& config, const std::string& plan_cache_dir)
+    : config_(config), human_(model::buildHumanModel(config.body)) {
   namespace names = armswing::model::names;
   world_ = std::make_unique<sim::World>(
       sim::loadModelFromString(human_.mjcf),
@@ -44,10 +46,21 @@ WalkSession::WalkSession(const Config& config) : config_(config), human_(model::
   buildController(m, d);
 
   qpos_stand_.assign(d->qpos, d->qpos + m->nq);
-  CorrectedPlan corrected = correctPlan(std::move(first_plan), d->qpos, dryRunRig());
-  walk_plan_ = std::move(corrected.plan);
+  const std::string cache_key = plan_cache_dir.empty() ? std::string() : planCacheKey(config);
+  const std::optional<CachedPlan> cached = cache_key.empty() ? std::nullopt : loadCachedPlan(plan_cache_dir, cache_key);
+  if (cached) {
+    gait::GaitParams params = first_plan->params();
+    params.zmp_offset = cached->zmp_offset;
+    walk_plan_ = std::make_unique<gait::GaitPlan>(params);
+    plan_check_ = cached->check;
+    plan_from_cache_ = true;
+  } else {
+    CorrectedPlan corrected = correctPlan(std::move(first_plan), d->qpos, dryRunRig());
+    walk_plan_ = std::move(corrected.plan);
+    plan_check_ = corrected.check;
+    if (!cache_key.empty()) storeCachedPlan(plan_cache_dir, cache_key, {walk_plan_->params().zmp_offset, plan_check_});
+  }
   plan_ = walk_plan_.get();
-  plan_check_ = corrected.check;
   robot_->update(d->qpos, d->qvel);
 
   configureController(true);

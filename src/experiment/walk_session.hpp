@@ -68,9 +68,11 @@ struct TickRecord {
 // A walk in progress.
 class WalkSession {
  public:
-  // Builds model, world, plan and controller from a validated config. Throws ConfigError for
-  // combinations only detectable here, MujocoError if MuJoCo rejects the model.
-  explicit WalkSession(const Config& config);
+  // Builds model, world, plan and controller from a validated config. `plan_cache_dir`: where
+  // plans are kept between walks that share them (plan_cache.hpp; empty: plan every time). Throws
+  // ConfigError for combinations only detectable here, MujocoError if MuJoCo rejects the model,
+  // std::runtime_error if the plan cache cannot be written.
+  explicit WalkSession(const Config& config, const std::string& plan_cache_dir = "");
   ~WalkSession();
 
   // Advances one control tick + physics step; fills the record. Returns the status after it.
@@ -98,6 +100,8 @@ class WalkSession {
   const robot::RobotView& robot() const { return *robot_; }
   // The dry run of the plan being walked (its CoP error before that plan's own correction).
   const PlanCheck& planCheck() const { return plan_check_; }
+  // True when the plan and its check came from the plan cache (no dry run in this walk).
+  bool planFromCache() const { return plan_from_cache_; }
   // Empty if the feet can carry the plan (the dry run finished and its CoP stays within
   // kPlanCopTolerance of the support polygon); else what makes it infeasible, in words.
   std::string planInfeasibility() const { return experiment::planInfeasibility(plan_check_, walk_plan_->params()); }
@@ -152,6 +156,8 @@ class WalkSession {
   double end_time_ = 0.0;
   double z_pelvis_ref_ = 0.0;
   PlanCheck plan_check_;
+  // True when plan_check_ and the plan's ZMP offsets came from the plan cache.
+  bool plan_from_cache_ = false;
   // The standing pose the walk and its dry runs start from (nq).
   std::vector<double> qpos_stand_;
   double sim_time_ = 0.0;
