@@ -72,8 +72,9 @@ struct ModeWorkspace {
   Eigen::VectorXd mz_weights;  // the moment level's m_z = w·λ (c; see momentWeights)
   // True on a tick whose mz_weights are both feet's total about the load-weighted point.
   bool mz_total = false;
-  // The moment level's bound on |m_z| this tick, N·m (see momentWeights).
-  double mz_bound = 0.0;
+  // The moment level's bound on |m_z| this tick, and the part of it the feet's couple carries in
+  // double support, N·m (see momentWeights).
+  double mz_bound = 0.0, mz_couple = 0.0;
   Eigen::MatrixXd Jsite;    // scratch 6×n
 
   // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (R (J T)ᵀ)ᵀ (R x); x, out, tmp_k distinct.
@@ -271,19 +272,21 @@ bool WholeBodyController::momentWeights(ModeWorkspace& w, const TaskReference& r
   const ContactSpace& cs = w.cs;
   w.mz_total = false;
   w.mz_bound = moment_policy_.limit_Nm;
+  w.mz_couple = 0.0;
   // Single support: the stance contact's m_z; the level acts when it carries a moment (a point
   // contact carries none).
   if (w.stance_foot >= 0) {
     momentZWeights(robot_, cs.contacts()[0], w.mz_weights);
     return moment_policy_.limited && cs.contacts()[0].type != ContactType::Point3;
   }
-  if (!moment_policy_.limited || !moment_policy_.double_support) return false;
+  if (!moment_policy_.double_support) return false;
   // Double support: M = Σ_i [m_z,i + ((p_i − p_load) × f_i)_z], both feet's vertical moment about
   // the load-weighted point. Internal wrenches balance on the base, so no load distribution
-  // changes M: only motion does, as in single support. What the feet carry beyond their own
-  // bounded moments is a couple of opposed horizontal forces, which the lighter foot's friction
-  // must hold: M is bounded by limit + μ_c min(s_L, s_R) m g |p_L − p_R|_xy (μ_c =
-  // kCoupleFriction), the paper's bound at touch-down and lift-off and a person's couple between.
+  // changes M: only motion does, as in single support. The feet carry it first as a couple of
+  // opposed horizontal forces, which the lighter foot's friction must hold, up to
+  // C = μ_c min(s_L, s_R) m g |p_L − p_R|_xy (μ_c = kCoupleFriction), and only the rest with their
+  // own moments (distributeLoad). Limited, M is bounded by limit + C: the paper's bound at
+  // touch-down and lift-off and a person's couple between. Free, only the sharing changes.
   const double share_left = std::clamp(ref.load_share_left, 0.0, 1.0);
   Eigen::Vector3d p_W_load = Eigen::Vector3d::Zero();
   for (int i = 0; i < 2; ++i) {
@@ -291,8 +294,9 @@ bool WholeBodyController::momentWeights(ModeWorkspace& w, const TaskReference& r
     p_W_load += share * robot_.p_W_site(cs.contacts()[i].site);
   }
   const Eigen::Vector3d d_W_feet = robot_.p_W_site(cs.contacts()[0].site) - robot_.p_W_site(cs.contacts()[1].site);
-  w.mz_bound += kCoupleFriction * std::min(share_left, 1.0 - share_left) * robot_.totalMass() * kGravity *
+  w.mz_couple = kCoupleFriction * std::min(share_left, 1.0 - share_left) * robot_.totalMass() * kGravity *
                 d_W_feet.head<2>().norm();
+  w.mz_bound += w.mz_couple;
   for (int i = 0; i < 2; ++i) {
     const Contact& ct = cs.contacts()[i];
     const int row = cs.rowOffset(i);
@@ -302,7 +306,7 @@ bool WholeBodyController::momentWeights(ModeWorkspace& w, const TaskReference& r
     w.mz_weights[row + 1] += d_W.x();
   }
   w.mz_total = true;
-  return true;
+  return moment_policy_.limited;
 }
 
 ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskReference& ref) {
@@ -331,10 +335,12 @@ ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskRe
   MatrixZ H = Z.transpose() * WZ;
   VectorC rhs = WZ.transpose() * residual;
   if (w.mz_total) {
-    // Each foot's vertical moment a_i·λ to its load share of the total within the policy's bound
-    // (the rest is the feet's couple; y cannot change the total): the penalty
-    // κ (a_iᵀ(λ − Z y) − share_i clamp(M, ±limit))² added to the weighted residual.
-    const double m_z_total = std::clamp(w.mz_weights.dot(w.lambda), -moment_policy_.limit_Nm, moment_policy_.limit_Nm);
+    // Each foot's vertical moment a_i·λ to its load share of what the couple cannot carry, within
+    // the policy's bound (y cannot change the total M): the penalty
+    // κ (a_iᵀ(λ − Z y) − share_i clamp(sign(M) max(|M| − C, 0), ±limit))² added to the residual.
+    const double M = w.mz_weights.dot(w.lambda);
+    const double limit = moment_policy_.limited ? moment_policy_.limit_Nm : std::numeric_limits<double>::infinity();
+    const double m_z_total = std::clamp(std::copysign(std::max(std::abs(M) - w.mz_couple, 0.0), M), -limit, limit);
     for (int i = 0; i < 2; ++i) {
       const Contact& ct = cs.contacts()[i];
       const double share = w.foot_of_contact[i] == 0 ? share_left : 1.0 - share_left;

@@ -37,12 +37,13 @@ struct FootMomentPolicy {
   // limited, 0..1: m_d = clamp(share · m_z,free, ±limit_Nm). 1 with a bound is the paper's `limit`;
   // below 1 with an infinite bound the null space cancels the rest, (1 − share) · m_z,free.
   double share = 1.0;
-  // True (control.foot_moment_phases=all): when limited, each foot's own vertical moment is also
-  // held in double support. The load distribution (internal wrenches, which move no acceleration)
-  // gives each foot its load share of the feet's total vertical moment M about the load-weighted
-  // point p_W_load = s_L p_W_siteL + (1 − s_L) p_W_siteR (s_L: TaskReference::load_share_left),
-  // clamped to the bound, and the rest to a couple of opposed horizontal forces; the moment level
-  // bounds M by what that couple can carry (WholeBodyController::momentWeights). False: the
+  // True (control.foot_moment_phases=all): each foot's own vertical moment is also held in
+  // double support. The load distribution (internal wrenches, which move no acceleration) puts the
+  // feet's total vertical moment M about the load-weighted point p_W_load = s_L p_W_siteL +
+  // (1 − s_L) p_W_siteR (s_L: TaskReference::load_share_left) first on a couple of opposed
+  // horizontal forces, as far as the lighter foot's friction carries it (C), and gives each foot its
+  // load share of the rest, clamped to the bound; when limited, the moment level bounds M by
+  // limit + C (WholeBodyController::momentWeights). Free, only that sharing changes. False: the
   // paper's single support only.
   bool double_support = false;
 };

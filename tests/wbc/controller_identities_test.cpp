@@ -254,6 +254,23 @@ TEST_P(DoubleSupportMoment, EachFootsMomentHeldAndTasksKept) {
       }
       EXPECT_LT((rig.taskAcceleration(res.tau) - xdd_free).norm(), 1e-7 * (1 + xdd_free.norm()));
     }
+    // Free with `all`: the motion and so M are free's; the couple takes M up to its capacity C and
+    // each foot its load share of the rest.
+    rig.ctrl->setFootMomentPolicy({false, 0.0, 1.0, true});
+    const wbc::ControlResult& shared = rig.ctrl->compute(rig.ref);
+    ASSERT_EQ(shared.status, wbc::ControlStatus::Ok);
+    rig.solveKkt(shared.tau, qdd, lambda);
+    double total_shared = 0.0;
+    const std::array<double, 2> m_shared = footMoments(lambda, share_left, total_shared);
+    EXPECT_NEAR(total_shared, total_free, 1e-7);
+    EXPECT_LT((rig.taskAcceleration(shared.tau) - xdd_free).norm(), 1e-7 * (1 + xdd_free.norm()));
+    const double couple = 0.2 * std::min(share_left, 1.0 - share_left) * weight * feet_apart;
+    const double rest = std::copysign(std::max(std::abs(total_free) - couple, 0.0), total_free);
+    for (int i = 0; i < 2; ++i) {
+      const double share = rig.ref.contacts[0] == cs.contacts()[i] ? share_left : 1.0 - share_left;
+      // A point contact carries no moment: its share goes to the other foot's couple residual.
+      if (cs.contacts()[i].type != wbc::ContactType::Point3) EXPECT_NEAR(m_shared[i], share * rest, 1e-3) << i;
+    }
     // Not vacuous: with the moment free the feet's moments are far from zero here (a point
     // contact carries none), and the total is beyond the bound at the lopsided share.
     EXPECT_GT(std::max(std::abs(m_free[0]), std::abs(m_free[1])), 1.0) << "share " << share_left;
