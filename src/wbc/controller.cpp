@@ -77,6 +77,8 @@ struct ModeWorkspace {
   double mz_bound = 0.0, mz_couple = 0.0;
   Eigen::MatrixXd Jsite;    // scratch 6×n
 
+  // Contact i's share of the vertical load when the left foot's is share_left (0..1).
+  double loadShare(int i, double share_left) const { return foot_of_contact[i] == 0 ? share_left : 1.0 - share_left; }
   // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (R (J T)ᵀ)ᵀ (R x); x, out, tmp_k distinct.
   void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
     tmp_k = x;
@@ -290,7 +292,7 @@ bool WholeBodyController::momentWeights(ModeWorkspace& w, const TaskReference& r
   const double share_left = std::clamp(ref.load_share_left, 0.0, 1.0);
   Eigen::Vector3d p_W_load = Eigen::Vector3d::Zero();
   for (int i = 0; i < 2; ++i) {
-    const double share = w.foot_of_contact[i] == 0 ? share_left : 1.0 - share_left;
+    const double share = w.loadShare(i, share_left);
     p_W_load += share * robot_.p_W_site(cs.contacts()[i].site);
   }
   const Eigen::Vector3d d_W_feet = robot_.p_W_site(cs.contacts()[0].site) - robot_.p_W_site(cs.contacts()[1].site);
@@ -326,7 +328,7 @@ ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskRe
   // loaded foot (just landed, about to lift) is asked for almost no moment: its CoP stays inside.
   VectorC residual = w.lambda, weight = VectorC::Ones(c);  // residual: λ − λ_des
   for (int i = 0; i < 2; ++i) {
-    const double share = w.foot_of_contact[i] == 0 ? share_left : 1.0 - share_left;
+    const double share = w.loadShare(i, share_left);
     const int row = cs.rowOffset(i), rows = contactRows(cs.contacts()[i].type);
     residual.segment<3>(row) -= share * f_net;
     weight.segment(row + 3, rows - 3).setConstant(1.0 / ((share + 0.05) * (share + 0.05)));
@@ -343,7 +345,7 @@ ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskRe
     const double m_z_total = std::clamp(std::copysign(std::max(std::abs(M) - w.mz_couple, 0.0), M), -limit, limit);
     for (int i = 0; i < 2; ++i) {
       const Contact& ct = cs.contacts()[i];
-      const double share = w.foot_of_contact[i] == 0 ? share_left : 1.0 - share_left;
+      const double share = w.loadShare(i, share_left);
       VectorC a = VectorC::Zero(c);
       momentZWeights(robot_, ct, a.segment(cs.rowOffset(i), contactRows(ct.type)));
       const VectorC Zt_a = Z.transpose() * a;
