@@ -39,9 +39,11 @@ std::string steadyStateTable(const ArmSwingMetrics& a, int steps) {
   out += rangeRow("shoulder abduction", a.angle_range[kShoulderAbdL], a.angle_range[kShoulderAbdR]);
   out += rangeRow("shoulder rotation", a.angle_range[kShoulderRotL], a.angle_range[kShoulderRotR]);
   out += rangeRow("elbow flexion", a.angle_range[kElbowFlexL], a.angle_range[kElbowFlexR]);
-  std::snprintf(line, sizeof line, "    corr(L, R) of shoulder flexion %s; stance |m_z| in single support: RMS %s N·m, peak %s N·m\n",
+  std::snprintf(line, sizeof line,
+                "    corr(L, R) of shoulder flexion %s; stance |m_z| in single support: RMS %s N·m, peak %s N·m\n"
+                "    peak |m_z| of either foot over all phases, transfers included: %s N·m\n",
                 figure(a.corr_shoulders, "%.2f").c_str(), figure(a.moment_z_rms, "%.2f").c_str(),
-                figure(a.moment_z_peak, "%.2f").c_str());
+                figure(a.moment_z_peak, "%.2f").c_str(), figure(a.moment_z_peak_all_phases, "%.2f").c_str());
   return out + line;
 }
 

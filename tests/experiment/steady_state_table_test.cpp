@@ -23,6 +23,7 @@ TEST(SteadyStateTable, ListsSpeedCadenceArmRangesCorrelationAndStanceMoment) {
   m.corr_shoulders = -0.954;
   m.moment_z_rms = 1.5;
   m.moment_z_peak = 3.25;
+  m.moment_z_peak_all_phases = 9.5;
   const std::string t = steadyStateTable(m, 20);
   EXPECT_NE(t.find("steady state (steps 3-18): speed 1.234 m/s, cadence 110.0 steps/min"), std::string::npos) << t;
   EXPECT_NE(t.find("shoulder flexion           12.3     13.0"), std::string::npos) << t;
@@ -30,7 +31,8 @@ TEST(SteadyStateTable, ListsSpeedCadenceArmRangesCorrelationAndStanceMoment) {
   EXPECT_NE(t.find("shoulder rotation           0.0      6.6"), std::string::npos) << t;
   EXPECT_NE(t.find("elbow flexion               n/a      0.0"), std::string::npos) << t;
   EXPECT_NE(t.find("corr(L, R) of shoulder flexion -0.95"), std::string::npos) << t;
-  EXPECT_NE(t.find("RMS 1.50 N·m, peak 3.25 N·m"), std::string::npos) << t;
+  EXPECT_NE(t.find("RMS 1.50 N·m, peak 3.25 N·m\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("over all phases, transfers included: 9.50 N·m"), std::string::npos) << t;
 }
 
 TEST(SteadyStateTable, SaysWhyWhenThereIsNoSteadyState) {
