@@ -33,6 +33,15 @@ std::unique_ptr<WalkSession> sessionAt(double t, const char* foot_moment = "free
 // the stance feet on heel or toe edges (Line5, the contact kinds of heel-to-toe walking).
 enum class Feet { AsWalked, StanceToeLine, HeelLineAndFlat };
 
+// One benchmarked tick, kept out of line so that callgrind can count it alone
+// (--toggle-collect='*benchTick*').
+[[gnu::noinline]] const double* benchTick(armswing::robot::RobotView& robot, const mjData* d,
+                                          armswing::wbc::WholeBodyController& controller,
+                                          const armswing::wbc::TaskReference& ref) {
+  robot.updateFromStep(d);
+  return controller.compute(ref).tau.data();
+}
+
 void controlTick(benchmark::State& state, double t, const char* foot_moment, Feet feet = Feet::AsWalked) {
   auto s = sessionAt(t, foot_moment);
   // The walk's tick reads the world's data between the step's halves: a copy after mj_step1.
@@ -50,8 +59,7 @@ void controlTick(benchmark::State& state, double t, const char* foot_moment, Fee
     if (feet == Feet::HeelLineAndFlat && foot == 0) ref.contacts[foot] = {ContactType::Line5, frames.heel_site[foot]};
   }
   for (auto _ : state) {
-    robot.updateFromStep(d);
-    benchmark::DoNotOptimize(s->controller().compute(ref).tau.data());
+    benchmark::DoNotOptimize(benchTick(robot, d, s->controller(), ref));
   }
 }
 

@@ -26,12 +26,23 @@ RobotView::RobotView(const mjModel* m)
       bias_(m->nv),
       qvel_(m->nv),
       jacp_(3, m->nv),
-      jacr_(3, m->nv) {
+      jacr_(3, m->nv),
+      com_jac_(3, m->nv) {
   if (!d_) {
     mj_deleteModel(m_);
     throw std::runtime_error("RobotView: mj_makeData failed");
   }
   for (int b = 0; b < m->nbody; ++b) total_mass_ += m->body_mass[b];
+  // qLD's row i holds L(i, i) at dof_Madr[i], then L(i, j) for its ancestors j, nearest first.
+  anc_first_.push_back(0);
+  for (int i = 0; i < m_->nv; ++i) {
+    int adr = m_->dof_Madr[i] + 1;
+    for (int j = m_->dof_parentid[i]; j >= 0 && !m_->dof_simplenum[i]; j = m_->dof_parentid[j]) {
+      anc_dof_.push_back(j);
+      anc_adr_.push_back(adr++);
+    }
+    anc_first_.push_back(static_cast<int>(anc_dof_.size()));
+  }
   update(m->qpos0, d_->qvel);
 }
 
@@ -90,6 +101,9 @@ void RobotView::finishUpdate() {
   mj_fullM(m_, A_.data(), d_->qM);  // symmetric, so row/column-major does not matter
   bias_ = Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, m_->nv);
   qvel_ = Eigen::Map<const Eigen::VectorXd>(d_->qvel, m_->nv);
+  jac_site_ = -1;
+  com_jac_valid_ = false;
+  bias_objtype_ = bias_objid_ = -1;
 }
 
 namespace {
@@ -113,44 +127,69 @@ void RobotView::solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eig
 }
 
 void RobotView::solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const {
-  solveColumns(mj_solveM2, m_, d_, X, Y);
+  const int nv = m_->nv;
+  const mjtNum* qLD = d_->qLD;
+  const mjtNum* sqrt_inv = d_->qLDiagSqrtInv;
+  for (Eigen::Index c = 0; c < Y.cols(); ++c) {
+    mjtNum* x = X.col(c).data();
+    const mjtNum* y = Y.col(c).data();
+    for (int i = 0; i < nv; ++i) x[i] = y[i];
+    // x ← L⁻ᵀ x: from the leaves to the root, each entry leaves its ancestors (dof 0 has none).
+    for (int i = nv - 1; i > 0; --i) {
+      const mjtNum xi = x[i];
+      if (xi == 0.0) continue;
+      for (int r = anc_first_[i]; r < anc_first_[i + 1]; ++r) x[anc_dof_[r]] -= qLD[anc_adr_[r]] * xi;
+    }
+    for (int i = 0; i < nv; ++i) x[i] *= sqrt_inv[i];
+  }
 }
 
 void RobotView::siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const {
-  mj_jacSite(m_, d_, jacp_.data(), jacr_.data(), site_id);
+  if (site_id != jac_site_) mj_jacSite(m_, d_, jacp_.data(), jacr_.data(), site_id);
+  jac_site_ = site_id;
   J_W_site.topRows<3>() = jacp_;
   J_W_site.bottomRows<3>() = jacr_;
 }
 
 void RobotView::bodyAngularJacobian(int body_id, Eigen::Ref<Eigen::MatrixXd> J_W_body) const {
   mj_jacBody(m_, d_, nullptr, jacr_.data(), body_id);
+  jac_site_ = -1;
   J_W_body = jacr_;
 }
 
 void RobotView::bodyLinearJacobian(int body_id, Eigen::Ref<Eigen::MatrixXd> J_W_body) const {
   mj_jacBody(m_, d_, jacp_.data(), nullptr, body_id);
+  jac_site_ = -1;
   J_W_body = jacp_;
 }
 
 void RobotView::comJacobian(Eigen::Ref<Eigen::MatrixXd> J_W_com) const {
   // Dof j moves the subtree of its body b rigidly with the spatial velocity cdof_j = [ω; v] about
   // subtree_com[root(b)], so it moves the whole-body COM by m_b,sub (v + ω × (c_b,sub − c_root))/M.
+  if (com_jac_valid_) {
+    J_W_com = com_jac_;
+    return;
+  }
   for (int j = 0; j < m_->nv; ++j) {
     const int b = m_->dof_bodyid[j];
     const Eigen::Map<const Eigen::Vector3d> w(d_->cdof + 6 * j), v(d_->cdof + 6 * j + 3);
     const Eigen::Map<const Eigen::Vector3d> c(d_->subtree_com + 3 * b);
     const Eigen::Map<const Eigen::Vector3d> o(d_->subtree_com + 3 * m_->body_rootid[b]);
-    J_W_com.col(j) = (m_->body_subtreemass[b] / m_->body_subtreemass[0]) * (v + w.cross(c - o));
+    com_jac_.col(j) = (m_->body_subtreemass[b] / m_->body_subtreemass[0]) * (v + w.cross(c - o));
   }
+  com_jac_valid_ = true;
+  J_W_com = com_jac_;
 }
 
 Eigen::Matrix<double, 6, 1> RobotView::objectBiasAcceleration(int objtype, int objid) const {
+  if (objtype == bias_objtype_ && objid == bias_objid_) return bias_acc_;
   mjtNum acc_rot_lin[6];
   mj_objectAcceleration(m_, d_, objtype, objid, acc_rot_lin, 0);
   Eigen::Matrix<double, 6, 1> out;
   // MuJoCo's world body accelerates at -gravity in cacc; remove it to get J̇q̇ alone.
   for (int i = 0; i < 3; ++i) out[i] = acc_rot_lin[3 + i] + m_->opt.gravity[i];
   for (int i = 0; i < 3; ++i) out[3 + i] = acc_rot_lin[i];
+  bias_objtype_ = objtype, bias_objid_ = objid, bias_acc_ = out;
   return out;
 }
 

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 namespace armswing::robot {
 
@@ -61,6 +62,8 @@ class RobotView {
   void solveA(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
   // Half of that solve: X = D^(-1/2) L⁻ᵀ Y with A = Lᵀ D L (MuJoCo's factor), so that
   // X₁ᵀ X₂ = Y₁ᵀ A⁻¹ Y₂ at half the cost of a solve. n×c, column-major. Allocation-free.
+  // mj_solveM2's arithmetic in its order, column by column, skipping zero entries (a contact
+  // Jacobian's column is zero off its leg and the base), so the result is the same bit for bit.
   void solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
 
   // Linear (rows 0-2) and angular (rows 3-5) Jacobian of a site, W, 6×n.
@@ -105,6 +108,18 @@ class RobotView {
   Eigen::VectorXd bias_;
   Eigen::VectorXd qvel_;
   mutable Jac3 jacp_, jacr_;
+  // Ancestors of each dof i in MuJoCo's factor (none for a simple dof), nearest first: dof
+  // anc_dof_[r] at qLD[anc_adr_[r]] for r in [anc_first_[i], anc_first_[i + 1]).
+  std::vector<int> anc_first_, anc_dof_, anc_adr_;
+  // What jacp_ and jacr_ hold: the site jac_site_'s Jacobian (−1: none of a site); the tasks of
+  // one tick ask for a sole's Jacobian twice (its position and its orientation task).
+  mutable int jac_site_ = -1;
+  // The whole-body COM Jacobian (3×n, W) once formed since the last update (com_x and com_y ask).
+  mutable Eigen::Matrix<double, 3, Eigen::Dynamic> com_jac_;
+  mutable bool com_jac_valid_ = false;
+  // The last objectBiasAcceleration's object (type, id; −1: none) and result, [lin; ang], W.
+  mutable int bias_objtype_ = -1, bias_objid_ = -1;
+  mutable Eigen::Matrix<double, 6, 1> bias_acc_;
   double total_mass_ = 0.0;
 };
 
