@@ -286,7 +286,7 @@ bool WholeBodyController::momentWeights(ModeWorkspace& w, const TaskReference& r
   // the load-weighted point. Internal wrenches balance on the base, so no load distribution
   // changes M: only motion does, as in single support. The feet carry it first as a couple of
   // opposed horizontal forces, which the lighter foot's friction must hold, up to
-  // C = μ_c min(s_L, s_R) m g |p_L − p_R|_xy (μ_c = kCoupleFriction), and only the rest with their
+  // C = μ_c min(s_L, s_R) m g |p_L − p_R|_xy (μ_c = kCoupleFriction, g the model's), and only the rest with their
   // own moments (distributeLoad). Limited, M is bounded by limit + C: the paper's bound at
   // touch-down and lift-off and a person's couple between. Free, only the sharing changes.
   const double share_left = std::clamp(ref.load_share_left, 0.0, 1.0);
@@ -296,8 +296,8 @@ bool WholeBodyController::momentWeights(ModeWorkspace& w, const TaskReference& r
     p_W_load += share * robot_.p_W_site(cs.contacts()[i].site);
   }
   const Eigen::Vector3d d_W_feet = robot_.p_W_site(cs.contacts()[0].site) - robot_.p_W_site(cs.contacts()[1].site);
-  w.mz_couple = kCoupleFriction * std::min(share_left, 1.0 - share_left) * robot_.totalMass() * kGravity *
-                d_W_feet.head<2>().norm();
+  const double weight_N = robot_.totalMass() * std::abs(robot_.model()->opt.gravity[2]);
+  w.mz_couple = kCoupleFriction * std::min(share_left, 1.0 - share_left) * weight_N * d_W_feet.head<2>().norm();
   w.mz_bound += w.mz_couple;
   for (int i = 0; i < 2; ++i) {
     const Contact& ct = cs.contacts()[i];

@@ -195,8 +195,8 @@ class WholeBodyController {
   static constexpr double kFootMomentTargetWeight = 1e6;
   // Share of the lighter foot's vertical load its horizontal force may take for the feet's couple
   // in double support with FootMomentPolicy::double_support (a friction coefficient well inside
-  // the floor's), dimensionless; and gravity, m/s².
-  static constexpr double kCoupleFriction = 0.2, kGravity = 9.81;
+  // the floor's), dimensionless.
+  static constexpr double kCoupleFriction = 0.2;
   Gains gains_;
   // Posture stiffness (1/s²) and damping (1/s) per actuated joint (k): Gains' unless set per joint.
   Eigen::VectorXd posture_kp_, posture_kd_;
