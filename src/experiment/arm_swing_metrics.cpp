@@ -84,6 +84,7 @@ void ArmSwingAccumulator::add(const TickRecord& r) {
   if (r.step_index > last_step_) passed_steady_state_ = true;
 
   const bool steady = r.step_index >= first_step_ && r.step_index <= last_step_;
+  yaw_budget_.add(r, steady);
   if (!steady) return;
   if (single) {
     const double mz = r.momentZAtContact(stance), mz_pred = r.momentZAtContact(stance, true);
@@ -145,6 +146,7 @@ ArmSwingMetrics ArmSwingAccumulator::result(const std::string& ending) const {
     m.speed = m.cadence = nan;
     m.free_moment_peak.fill(nan);
     m.momentum = AngularMomentumTally().result();  // every figure NaN
+    m.yaw_budget = YawBudgetTally().result();
   }
   m.yaw_slip_max = yaw_slip_max_;
   m.yaw_slip_total = yaw_slip_total_;
@@ -189,6 +191,7 @@ void ArmSwingAccumulator::fillSteadyState(ArmSwingMetrics& m) const {
   m.moment_z_peak = mz_count_ ? mz_peak_ : nan;
   m.moment_z_peak_all_phases = stance_ticks_[0] + stance_ticks_[1] ? mz_peak_all_ : nan;
   m.momentum = momentum_.result();
+  m.yaw_budget = yaw_budget_.result();
 }
 
 void ArmSwingAccumulator::fillStrides(ArmSwingMetrics& m) const {

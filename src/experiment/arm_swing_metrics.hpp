@@ -3,7 +3,8 @@
 // foot's measured vertical moment in single support, stance-foot yaw slip, and the steady-state
 // extent of the other logged joint angles (body_angles.hpp). And the measures set beside people's
 // (human_compare.hpp): shoulder flexion's stride- and step-frequency amplitudes, each foot's peak
-// free moment over its stance, and the vertical angular-momentum budget (angular_momentum.hpp).
+// free moment over its stance, the vertical angular-momentum budget (angular_momentum.hpp) and
+// where its rate comes from (yaw_budget.hpp).
 #pragma once
 
 #include <array>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "experiment/angular_momentum.hpp"
+#include "experiment/yaw_budget.hpp"
 #include "experiment/walk_session.hpp"
 
 namespace armswing::experiment {
@@ -47,6 +49,8 @@ struct ArmSwingMetrics {
   std::array<double, 2> free_moment_peak{};
   // The vertical angular-momentum budget over the steady-state samples.
   AngularMomentumBudget momentum;
+  // Where that momentum's rate comes from over the steady-state ticks (yaw_budget.hpp).
+  YawBudgetBySupport yaw_budget{};
   // Shoulder flexion range per stride (two steps, from step 3 on, whole strides inside the steady
   // state): the median over strides, deg, [left, right], and the number of strides.
   double shoulder_stride_range_l = 0.0, shoulder_stride_range_r = 0.0;
@@ -117,8 +121,9 @@ class ArmSwingAccumulator {
   // Peak |free moment| per foot over its steady-state stance, N·m, and the ticks it stood.
   std::array<double, 2> free_peak_{0.0, 0.0};
   std::array<long, 2> stance_ticks_{0, 0};
-  // The angular-momentum budget of the steady-state samples.
+  // The angular-momentum budget of the steady-state samples, and its rate's sources by tick.
   AngularMomentumTally momentum_;
+  YawBudgetTally yaw_budget_;
   // Smallest and largest steady-state sample of each body angle, deg (±∞ before the first).
   BodyAngles angle_min_, angle_max_;
   // Single-support bookkeeping for yaw slip: the stance foot of the previous tick (0 left,

@@ -279,6 +279,22 @@ nlohmann::ordered_json momentumJson(const AngularMomentumBudget& b) {
           {"samples", b.samples}};
 }
 
+// Where the vertical angular momentum's rate comes from, per support kind (yaw_budget.hpp), N·m.
+nlohmann::ordered_json yawBudgetJson(const YawBudgetBySupport& budget) {
+  nlohmann::ordered_json j;
+  for (int k = 0; k < 2; ++k) {
+    const YawBudget& b = budget[k];
+    j[k == 0 ? "single_support" : "double_support"] = {{"rms_rate_Nm", measure(b.rms_rate_Nm)},
+                                                       {"rms_free_Nm", measure(b.rms_free_Nm)},
+                                                       {"rms_lever_Nm", measure(b.rms_lever_Nm)},
+                                                       {"rms_residual_Nm", measure(b.rms_residual_Nm)},
+                                                       {"free_share", measure(b.free_share)},
+                                                       {"lever_share", measure(b.lever_share)},
+                                                       {"ticks", b.ticks}};
+  }
+  return j;
+}
+
 }  // namespace
 
 std::string toJson(const RunSummary& s) {
@@ -341,6 +357,7 @@ std::string toJson(const RunSummary& s) {
                                              {"right", measure(a.free_moment_peak[1])},
                                              {"stance_force_min_N", kStanceForceMin_N}};
   j["steady_state"]["angular_momentum_z"] = momentumJson(a.momentum);
+  j["steady_state"]["yaw_budget"] = yawBudgetJson(a.yaw_budget);
   j["steady_state"]["gait_cycle"] = gaitCycleJson(s.gait_cycle);
   j["stance_yaw_slip_deg"] = {{"max", a.yaw_slip_max}, {"total", a.yaw_slip_total}};
   j["mujoco_warnings"] = s.warnings;

@@ -74,6 +74,7 @@ ordered_json gaitMetrics(const nlohmann::json& summary) {
     if (ss.contains(key)) row[key] = ss[key];
   }
   if (ss.contains("gait_cycle")) flatten(ss["gait_cycle"], "gait_cycle", row);
+  if (ss.contains("yaw_budget")) flatten(ss["yaw_budget"], "yaw_budget", row);
   return row;
 }
 

@@ -13,9 +13,9 @@ namespace armswing::experiment {
 // a summary.json: {status: "error", exit_status}.
 nlohmann::ordered_json runMetrics(const std::string& run_dir, int exit_status);
 
-// The gait's steady-state speed_m_s and cadence_steps_per_min, and its gait cycle
-// (steady_state.gait_cycle flattened to gait_cycle_<...>) (null where there is none, absent for
-// older summaries that lack them).
+// The gait's steady-state speed_m_s and cadence_steps_per_min, its gait cycle
+// (steady_state.gait_cycle flattened to gait_cycle_<...>) and its yaw budget (steady_state.yaw_budget
+// to yaw_budget_<...>) (null where there is none, absent for older summaries that lack them).
 nlohmann::ordered_json gaitMetrics(const nlohmann::json& summary);
 
 // The arms' steady-state measures of a summary (steady_state.arms flattened to arms_<side>_<...>,

@@ -2,7 +2,8 @@
 """Figures of armswing run directories (Park 2008, arm swing in bipedal walking), PNG and SVG.
 
   plots.py walk DIR [--out OUTDIR]                         one walk: com_top_view, shoulder_flexion,
-                                                           stance_moment, leg_joints_stride
+                                                           stance_moment, leg_joints_stride,
+                                                           ground_force_stride
   plots.py reproduce DIR [--out OUTDIR]                    armswing reproduce output: the walk figures
                                                            of the four runs and free-vs-zero comparisons
   plots.py sweep DIR [DIR ...] [--labels L ...] [--out OUTDIR]
@@ -37,6 +38,7 @@ except ImportError as exc:  # pragma: no cover - depends on the machine
              f"python3-matplotlib (this interpreter: {sys.executable}{_hint})")
 
 from stride_plots import CONTACT_PHASES, fig_leg_joints_stride  # noqa: E402 (after matplotlib.use)
+from force_stride_plots import fig_ground_force_stride  # noqa: E402
 
 EXIT_BAD_INPUT = 2
 
@@ -567,8 +569,14 @@ def fig_leg_joints(walk):
     return fig_leg_joints_stride(walk, walk_title(walk))
 
 
+# Ground force and the yaw budget over a stride against a human's (force_stride_plots.py).
+def fig_ground_force(walk):
+    return fig_ground_force_stride(walk, walk_title(walk))
+
+
 WALK_FIGURES = [("com_top_view", fig_com_top_view), ("shoulder_flexion", fig_shoulder_flexion),
-                ("stance_moment", fig_stance_moment), ("leg_joints_stride", fig_leg_joints)]
+                ("stance_moment", fig_stance_moment), ("leg_joints_stride", fig_leg_joints),
+                ("ground_force_stride", fig_ground_force)]
 
 
 # Writes every walk figure of one walk, names prefixed; returns the paths.

@@ -1,7 +1,7 @@
 // The human preset's walk (configs/human.yaml, 1.0 m/s): 20 steps at the asked speed, every
 // steady stance heel → flat → toe with the sole toe-up at contact and toe-down at toe-off, a
-// stance knee within 25° of straight at mid single support and a swing knee that flexes like a
-// person's.
+// stance knee within 25° of straight at mid single support, a swing knee that flexes like a
+// person's, and a vertical angular momentum whose rate the measured ground forces account for.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -55,6 +55,15 @@ TEST(HumanGait, WalksTwentyStepsHeelToToeAtTheAskedSpeed) {
   EXPECT_LE(g.stance_knee_mid_single_support_deg.max, 25.0);
   EXPECT_GE(g.swings, 12);
   EXPECT_GE(g.swing_knee_peak_deg.min, 45.0);
+  // The yaw budget: each physics step's measured contact forces turn the body by what its vertical
+  // angular momentum about the COM gains over that step: the feet's free moments and their
+  // horizontal forces' lever add up to dH_z/dt within 2 % of its RMS, in single and double support.
+  for (const YawBudget& b : s.arm_swing.yaw_budget) {
+    EXPECT_GT(b.ticks, 1000);
+    EXPECT_GT(b.rms_rate_Nm, 1.0);
+    EXPECT_LT(b.rms_residual_Nm, 0.02 * b.rms_rate_Nm);
+    EXPECT_NEAR(b.free_share + b.lever_share, 1.0, 0.02);
+  }
 
   auto c = readColumns(out / "timeseries.csv");
   const size_t n = c["time"].size();

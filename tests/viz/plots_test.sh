@@ -89,7 +89,8 @@ echo "Viz.Plots: making two walks (gait.steps=4; static, 8 steps) and two sweeps
 
 echo "Viz.Plots: walk figures"
 run_plots walk walk "$work/walk"
-check_figures "$work/walk/figures" "$work/walk.out" com_top_view shoulder_flexion stance_moment leg_joints_stride
+check_figures "$work/walk/figures" "$work/walk.out" com_top_view shoulder_flexion stance_moment leg_joints_stride \
+  ground_force_stride
 # Matplotlib's SVG keeps each text as a comment: the 4-step walk has no steady stride, the note says so.
 grep -q "no complete steady-state stride" "$work/walk/figures/leg_joints_stride.svg" ||
   fail "leg_joints_stride of a 4-step walk lacks its no-stride note"
@@ -99,6 +100,11 @@ grep -q "mean of 2 steady stride(s)" "$work/static/figures/leg_joints_stride.svg
   fail "leg_joints_stride of the static walk does not show its two steady strides"
 grep -q "knee flexion = −knee_angle" "$work/static/figures/leg_joints_stride.svg" ||
   fail "leg_joints_stride lacks the human knee curve"
+check_figures "$work/static/figures" "$work/static.out" ground_force_stride
+for text in "mean of 2 steady stride(s)" "Falisse et al. 2019" "lever of the horizontal force" "the free moments give"; do
+  grep -qF "$text" "$work/static/figures/ground_force_stride.svg" ||
+    fail "ground_force_stride of the static walk lacks '$text'"
+done
 
 echo "Viz.Plots: armswing compare's figures (src/viz/compare_plots.py) of the static walk"
 "$bin" compare "$work/static" --out "$work/static_compare" > "$work/compare.log" 2>&1 ||
