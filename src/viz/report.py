@@ -247,6 +247,11 @@ def build_page(d, comp, figdir, snapshots, videos):
             parts.append(figure(os.path.join(figdir, f"{gait}_{cond}_leg_joints_stride.png"),
                                 f"{gait} {cond}: left knee, ankle and foot pitch (°) over a steady "
                                 f"stride against a human's at 1.32 m/s, both feet's contact phases below"))
+        for cond in ("free", "zero"):
+            parts.append(figure(os.path.join(figdir, f"{gait}_{cond}_ground_force_stride.png"),
+                                f"{gait} {cond}: left foot's fore-aft and vertical force (% body weight) over a "
+                                f"steady stride against a human's, and where the body's dH_z/dt comes from "
+                                f"(free moments and the horizontal forces' lever, N·m)"))
     if videos:
         parts.append("<h2>Videos</h2><div class=\"videos\">")
         for run in videos:
