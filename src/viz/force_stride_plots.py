@@ -12,13 +12,11 @@ foot flat (summary.json's steady_state.yaw_budget pairs every 1 ms tick instead)
 """
 
 import csv
-import os
 
 import numpy as np
-import matplotlib.pyplot as plt
 
-from stride_plots import (HUMAN_GAIT_CSV, HUMAN_LABEL, MODEL_COLOUR, STRIDE_PCT, draw_contact_bars,
-                          no_stride_note, steady_strides, stride_curves)
+from stride_plots import (HUMAN_GAIT_CSV, HUMAN_LABEL, MODEL_COLOUR, STRIDE_PCT, steady_strides,
+                          stride_curves, stride_figure)
 
 GRAVITY_MPS2 = 9.81
 # The force panels: (timeseries column, y label, human column stem).
@@ -126,19 +124,11 @@ def draw_budget_panel(ax, walk, strides):
 def fig_ground_force_stride(walk, title):
     strides = steady_strides(walk)
     human = read_human_forces()
-    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(11, 9), layout="constrained",
-                             gridspec_kw={"height_ratios": [3, 3, 3, 1.2]})
     weight_N = body_weight_N(walk)
-    for ax, panel in zip(axes[:2], FORCE_PANELS):
-        draw_force_panel(ax, walk, strides, human, panel, weight_N)
-    draw_budget_panel(axes[2], walk, strides)
-    draw_contact_bars(axes[3], walk, strides)
-    axes[3].set_xlim(0, 100)
-    note = no_stride_note(walk, strides)
-    if not human:
-        note += ("\n" if note else "") + f"human curves not found ({os.path.normpath(HUMAN_GAIT_CSV)})"
-    if note:
-        axes[0].text(0.5, 0.5, note, transform=axes[0].transAxes, ha="center", va="center", fontsize=9,
-                     color="tab:red", bbox={"facecolor": "white", "edgecolor": "tab:red", "alpha": 0.9})
-    fig.suptitle(f"{title}: the ground's push and turn over one stride against a human's")
-    return fig
+
+    def draw(axes):
+        for ax, panel in zip(axes[:2], FORCE_PANELS):
+            draw_force_panel(ax, walk, strides, human, panel, weight_N)
+        draw_budget_panel(axes[2], walk, strides)
+    return stride_figure(walk, strides, bool(human),
+                         f"{title}: the ground's push and turn over one stride against a human's", draw)

@@ -169,21 +169,30 @@ def no_stride_note(walk, strides):
             f"{FIRST_STEADY_STEP} … N−2, N = {planned_steps(walk)}): only the human curves are drawn")
 
 
-# The figure: three angle panels over one stride, the feet's contact bars below.
-def fig_leg_joints_stride(walk, title):
-    strides = steady_strides(walk)
-    human = read_human_gait()
+# A stride figure: three panels over the stride, which `draw_panels(axes)` fills, both feet's contact
+# bars below, and a note on the first panel where strides or the human curves are missing.
+def stride_figure(walk, strides, human_found, title, draw_panels):
     fig, axes = plt.subplots(4, 1, sharex=True, figsize=(11, 9), layout="constrained",
                              gridspec_kw={"height_ratios": [3, 3, 3, 1.2]})
-    for ax, panel in zip(axes[:3], LEG_PANELS):
-        draw_leg_panel(ax, walk, strides, human, panel)
+    draw_panels(axes[:3])
     draw_contact_bars(axes[3], walk, strides)
     axes[3].set_xlim(0, 100)
     note = no_stride_note(walk, strides)
-    if not human:
+    if not human_found:
         note += ("\n" if note else "") + f"human curves not found ({os.path.normpath(HUMAN_GAIT_CSV)})"
     if note:
         axes[0].text(0.5, 0.5, note, transform=axes[0].transAxes, ha="center", va="center", fontsize=9,
                      color="tab:red", bbox={"facecolor": "white", "edgecolor": "tab:red", "alpha": 0.9})
-    fig.suptitle(f"{title}: left leg over one stride against a human's")
+    fig.suptitle(title)
     return fig
+
+
+# The figure: three angle panels over one stride, the feet's contact bars below.
+def fig_leg_joints_stride(walk, title):
+    strides = steady_strides(walk)
+    human = read_human_gait()
+
+    def draw(axes):
+        for ax, panel in zip(axes, LEG_PANELS):
+            draw_leg_panel(ax, walk, strides, human, panel)
+    return stride_figure(walk, strides, bool(human), f"{title}: left leg over one stride against a human's", draw)
