@@ -45,7 +45,17 @@ std::string steadyStateTable(const ArmSwingMetrics& a, int steps) {
                 "    peak |m_z| of either foot over all phases, transfers included: %s N·m\n",
                 figure(a.corr_shoulders, "%.2f").c_str(), figure(a.moment_z_rms, "%.2f").c_str(),
                 figure(a.moment_z_peak, "%.2f").c_str(), figure(a.moment_z_peak_all_phases, "%.2f").c_str());
-  return out + line;
+  out += line;
+  const YawBudget& single = a.yaw_budget[0];
+  if (single.ticks > 0) {
+    std::snprintf(line, sizeof line,
+                  "    dH_z/dt in single support: RMS %s N·m, of which the feet's free moments give %s %%, "
+                  "the lever of their forces %s %%\n",
+                  figure(single.rms_rate_Nm, "%.1f").c_str(), figure(100.0 * single.free_share, "%.0f").c_str(),
+                  figure(100.0 * single.lever_share, "%.0f").c_str());
+    out += line;
+  }
+  return out;
 }
 
 std::string gaitCycleLine(const GaitCycleMetrics& g) {

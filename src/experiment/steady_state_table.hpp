@@ -1,6 +1,6 @@
 // The short table `armswing walk` ends with: the steady state's speed and cadence, the arm joints'
-// ranges, the shoulders' correlation, the stance moment and the gait cycle, as a researcher looks
-// for them first.
+// ranges, the shoulders' correlation, the stance moment, where the body's dH_z/dt comes from and the
+// gait cycle, as a researcher looks for them first.
 #pragma once
 
 #include <string>

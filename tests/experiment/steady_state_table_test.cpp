@@ -9,7 +9,7 @@
 namespace armswing::experiment {
 namespace {
 
-TEST(SteadyStateTable, ListsSpeedCadenceArmRangesCorrelationAndStanceMoment) {
+TEST(SteadyStateTable, ListsSpeedCadenceArmRangesCorrelationStanceMomentAndYawBudget) {
   ArmSwingMetrics m;
   m.steady_valid = true;
   m.speed = 1.2345;
@@ -33,6 +33,13 @@ TEST(SteadyStateTable, ListsSpeedCadenceArmRangesCorrelationAndStanceMoment) {
   EXPECT_NE(t.find("corr(L, R) of shoulder flexion -0.95"), std::string::npos) << t;
   EXPECT_NE(t.find("RMS 1.50 N·m, peak 3.25 N·m\n"), std::string::npos) << t;
   EXPECT_NE(t.find("over all phases, transfers included: 9.50 N·m"), std::string::npos) << t;
+  // No single-support tick summed: no yaw-budget line; with some, its shares in per cent.
+  EXPECT_EQ(t.find("dH_z/dt"), std::string::npos) << t;
+  m.yaw_budget[0] = {7.93, 10.2, 2.3, 0.03, 1.281, -0.284, 7524};
+  EXPECT_NE(steadyStateTable(m, 20).find("dH_z/dt in single support: RMS 7.9 N·m, of which the feet's free moments "
+                                         "give 128 %, the lever of their forces -28 %"),
+            std::string::npos)
+      << steadyStateTable(m, 20);
 }
 
 TEST(SteadyStateTable, GaitCycleLineGivesPhasesPitchesAndKnees) {
