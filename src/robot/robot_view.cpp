@@ -32,6 +32,7 @@ RobotView::RobotView(const mjModel* m)
     mj_deleteModel(m_);
     throw std::runtime_error("RobotView: mj_makeData failed");
   }
+  A_.setZero();  // finishUpdate writes only qM's sparsity pattern
   for (int b = 0; b < m->nbody; ++b) total_mass_ += m->body_mass[b];
   // qLD's row i holds L(i, i) at dof_Madr[i], then L(i, j) for its ancestors j, nearest first.
   anc_first_.push_back(0);
@@ -98,7 +99,17 @@ void RobotView::finishUpdate() {
   // Body accelerations at q̈ = 0 (cacc), for the J̇q̇ queries; no contacts live in this data.
   mju_zero(d_->qacc, m_->nv);
   mj_rnePostConstraint(m_, d_);
-  mj_fullM(m_, A_.data(), d_->qM);  // symmetric, so row/column-major does not matter
+  // mj_fullM without its clearing of all n² entries: A's entries outside qM's sparsity (dof
+  // pairs that are not ancestor and descendant) stay at the zero set in the constructor.
+  // Symmetric, so row/column-major does not matter.
+  double* A = A_.data();
+  const int nv = m_->nv;
+  for (int i = 0, adr = 0; i < nv; ++i) {
+    for (int j = i; j >= 0; j = m_->dof_parentid[j], ++adr) {
+      A[i * nv + j] = d_->qM[adr];
+      A[j * nv + i] = d_->qM[adr];
+    }
+  }
   bias_ = Eigen::Map<const Eigen::VectorXd>(d_->qfrc_bias, m_->nv);
   qvel_ = Eigen::Map<const Eigen::VectorXd>(d_->qvel, m_->nv);
   jac_site_ = -1;

@@ -59,7 +59,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
     for (int a = 0; a < k_; ++a) leg_.push_back(a);
     AabN_.resize(k_, 6);
     E_.resize(k_, 6);
-    W_.resize(k_, 6);
+    Wt_.resize(6, k_);
   }
   const int s = static_cast<int>(leg_.size());
   B_.resize(6, s);
@@ -203,14 +203,19 @@ bool ContactSpace::computeH() {
   const Eigen::MatrixXd& A = robot_.A();
   H_ = A.bottomRightCorner(k_, k_);
   if (!fast_) {
-    // B fills every column: H = A_aa + W B + (W B)ᵀ with W = A_ab + ½ Bᵀ A_bb (one k×6×k product).
-    W_ = A.bottomLeftCorner(k_, 6);
-    W_.noalias() += 0.5 * B_.transpose() * A.topLeftCorner<6, 6>();
-    AabB_.noalias() = W_ * B_;
-    H_ += AabB_;
-    H_ += AabB_.transpose();
+    // B fills every column: H = A_aa + W B + (W B)ᵀ with W = A_ab + ½ Bᵀ A_bb, entry by entry
+    // from Wᵀ = A_ba + ½ A_bb B (6×k): H(i, j) += Wᵀ_i·B_j + Wᵀ_j·B_i, six-term sums.
+    Wt_ = A.topRightCorner(6, k_);
+    Wt_.noalias() += 0.5 * A.topLeftCorner<6, 6>().lazyProduct(B_);
+    for (int j = 0; j < k_; ++j) {
+      for (int i = j; i < k_; ++i) {
+        const double h = H_(i, j) + Wt_.col(i).dot(B_.col(j).head<6>()) + Wt_.col(j).dot(B_.col(i).head<6>());
+        H_(i, j) = h;
+        H_(j, i) = h;
+      }
+    }
     llt_H_.compute(H_);
-    return wellConditioned(llt_H_, conditionTolerance());
+    return llt_H_.pivotRatio() >= conditionTolerance();
   }
   AabB_.noalias() = A.bottomLeftCorner(k_, 6) * B_;
   AbbB_.noalias() = A.topLeftCorner<6, 6>() * B_;
@@ -221,7 +226,7 @@ bool ContactSpace::computeH() {
     for (int b = 0; b < s; ++b) H_(leg_[a], leg_[b]) += BtAbbB_(a, b);
   }
   llt_H_.compute(H_);
-  return wellConditioned(llt_H_, conditionTolerance());
+  return llt_H_.pivotRatio() >= conditionTolerance();
 }
 
 bool ContactSpace::orthonormalizeConstraints() {
@@ -231,7 +236,7 @@ bool ContactSpace::orthonormalizeConstraints() {
   auto Cn = Cn_.topRows(d_);
   auto Wn = Wn_.leftCols(d_);
   Wn = Cn.transpose();
-  llt_H_.matrixL().solveInPlace(Wn);
+  llt_H_.solveL(Wn);
   MatrixCC M(d_, d_);
   M.noalias() = Cn * Cn.transpose();
   const Eigen::LLT<MatrixCC> llt_C(M);
@@ -273,7 +278,7 @@ void ContactSpace::wrenchFunctional(const Eigen::Ref<const Eigen::VectorXd>& w, 
 void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const {
   JT = J.rightCols(k_);
   if (!fast_) {  // B fills every column
-    JT.noalias() += J.leftCols<6>() * B_;
+    JT.noalias() += J.leftCols<6>().lazyProduct(B_);
     return;
   }
   for (size_t a = 0; a < leg_.size(); ++a) JT.col(leg_[a]).noalias() += J.leftCols<6>() * B_.col(a);
@@ -308,13 +313,24 @@ void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
 }
 
 void ContactSpace::applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const {
-  llt_H_.matrixL().solveInPlace(X);
+  llt_H_.solveL(X);
   applyPi(X);
 }
 
 void ContactSpace::applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const {
   applyPi(X);
-  llt_H_.matrixU().solveInPlace(X);
+  llt_H_.solveLT(X);
+}
+
+void ContactSpace::applyPhiRootRight(Eigen::Ref<Eigen::MatrixXd> Y, Eigen::Ref<Eigen::MatrixXd> scratch) const {
+  llt_H_.solveLTRight(Y);
+  if (d_ == 0) return;
+  // Y ← Y Π = Y − (Y Wn) Wnᵀ, over Y's contiguous columns: T = Y Wn (rows×d), Y −= T Wnᵀ.
+  const auto Wn = Wn_.leftCols(d_);
+  auto T = scratch.leftCols(d_);
+  T.setZero();
+  addProduct(T, Y, Wn, false, 1.0);
+  addProduct(Y, T, Wn, true, -1.0);
 }
 
 void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {

@@ -15,6 +15,7 @@
 
 #include "robot/robot_view.hpp"
 #include "wbc/contact.hpp"
+#include "wbc/small_dense.hpp"
 
 namespace armswing::wbc {
 
@@ -128,6 +129,9 @@ class ContactSpace {
   void applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const;
   // X ← Rᵀ X = L⁻ᵀ Π X; after applyPhiRoot, X holds Φ times the original X.
   void applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const;
+  // Y ← Y Rᵀ = Y L⁻ᵀ Π (rows×k): applyPhiRoot on Yᵀ, transposed, so Y Φ Yᵀ = (Y Rᵀ)(Y Rᵀ)ᵀ.
+  // `scratch` is rows×(at least rows()) workspace.
+  void applyPhiRootRight(Eigen::Ref<Eigen::MatrixXd> Y, Eigen::Ref<Eigen::MatrixXd> scratch) const;
   // out = Φ⁺ x = P H P x (k); x and out must not alias.
   void applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
@@ -166,15 +170,17 @@ class ContactSpace {
   // orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and Π = I − Wn Wnᵀ.
   // Scratch: J_c1 on the leg columns and A_bb B (6×s), A_ab B (k×s), BᵀA_bbB (s×s).
   Eigen::MatrixXd B_, H_, Cn_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
-  // General path scratch: A_ab N_b and E (k×(6−r)), W = A_ab + ½ BᵀA_bb (k×6).
-  Eigen::MatrixXd AabN_, E_, W_;
+  // General path scratch: A_ab N_b and E (k×(6−r)), Wᵀ = A_ba + ½ A_bb B (6×k).
+  Eigen::MatrixXd AabN_, E_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> Wt_;
   // Internal wrenches Z (c×d, stored c×12).
   MatrixCC Zint_;
   // Householder QR of J_bᵀ (one contact) and SVD of J_b (otherwise), general path.
   Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> qr_base_{6, 6};
   Eigen::JacobiSVD<MatrixC6, Eigen::ColPivHouseholderQRPreconditioner> svd_base_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
-  Eigen::LLT<Eigen::MatrixXd> llt_H_;
+  // H = L Lᵀ.
+  SmallCholesky llt_H_;
   mutable Eigen::VectorXd tmp_k_;
   // Rows d of C (constraints left on q̈_a).
   int d_ = 0;

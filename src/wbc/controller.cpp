@@ -43,9 +43,10 @@ struct ModeWorkspace {
     Jdqd.resize(m);
     xdd_ref.resize(m);
     JT.resize(m, robot.nu());
-    RJstarT.resize(robot.nu(), m);
+    JTRt.resize(m, robot.nu());
+    JTRtW.resize(m, cs.rows());
     LstarInv.resize(m, m);
-    ldlt_task = Eigen::LDLT<Eigen::MatrixXd>(m);
+    ldlt_task = SmallPivotedLdlt(m);
     F.resize(m);
     tmp_m.resize(m);
     stance_foot = cs.contacts().size() == 1 ? foot_of_contact[0] : -1;
@@ -62,11 +63,13 @@ struct ModeWorkspace {
   int m;
   Eigen::MatrixXd J;
   Eigen::VectorXd Jdqd, xdd_ref;
-  // J T (m×k; J* = J T P), R (J T)ᵀ (k×m, Φ = RᵀR), Λ*⁻¹ (m×m, lower triangle).
-  Eigen::MatrixXd JT, RJstarT, LstarInv;
+  // J T (m×k; J* = J T P), J T Rᵀ = (R (J T)ᵀ)ᵀ (m×k, Φ = RᵀR), scratch for it (m×c), Λ*⁻¹
+  // (m×m, lower triangle).
+  Eigen::MatrixXd JT, JTRt, JTRtW, LstarInv;
   // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
-  // Cholesky missed the straight-kneed single support by six orders of magnitude).
-  Eigen::LDLT<Eigen::MatrixXd> ldlt_task;
+  // Cholesky missed the straight-kneed single support by six orders of magnitude). Eigen's LDLT
+  // algorithm in plain loops (wbc/small_dense.hpp).
+  SmallPivotedLdlt ldlt_task;
   Eigen::VectorXd F, tmp_m;
   Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
   Eigen::VectorXd tau_proj;  // N*ᵀ τ_null (k)
@@ -89,23 +92,23 @@ struct ModeWorkspace {
 
   // Contact i's share of the vertical load when the left foot's is share_left (0..1).
   double loadShare(int i, double share_left) const { return foot_of_contact[i] == 0 ? share_left : 1.0 - share_left; }
-  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (R (J T)ᵀ)ᵀ (R x); x, out, tmp_k distinct.
+  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (J T Rᵀ) (R x); x, out, tmp_k distinct.
   void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
     tmp_k = x;
     cs.applyPhiRoot(tmp_k);
-    tmp_m.noalias() = RJstarT.transpose() * tmp_k;
+    tmp_m.noalias() = JTRt * tmp_k;
     ldlt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
     cs.project(out);
     out = x - out;
   }
-  // out = N* x = x − Φ J*ᵀ Λ* (J* x) (k), with Φ J*ᵀ = Rᵀ (R (J T)ᵀ); x, out, tmp_k distinct.
+  // out = N* x = x − Φ J*ᵀ Λ* (J* x) (k), with Φ J*ᵀ = Rᵀ (J T Rᵀ)ᵀ; x, out, tmp_k distinct.
   void applyNstar(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
     out = x;
     cs.project(out);
     tmp_m.noalias() = JT * out;
     ldlt_task.solveInPlace(tmp_m);
-    tmp_k.noalias() = RJstarT * tmp_m;
+    tmp_k.noalias() = JTRt.transpose() * tmp_m;
     cs.applyPhiRootT(tmp_k);
     out = x - tmp_k;
   }
@@ -426,15 +429,15 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   }
   buildTasks(w, ref);
 
-  // Tasks (eqs. 5-10): J* = J Ū = J T P, Λ*⁻¹ = J* Φ J*ᵀ = (R J*ᵀ)ᵀ(R J*ᵀ) (Φ P = Φ, so R (J T)ᵀ
+  // Tasks (eqs. 5-10): J* = J Ū = J T P, Λ*⁻¹ = J* Φ J*ᵀ = (J* Rᵀ)(J* Rᵀ)ᵀ (Φ P = Φ, so J T Rᵀ
   // serves), c_x = J̇q̇ + J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
   cs.reduce(w.J, w.JT);
-  w.RJstarT = w.JT.transpose();
-  cs.applyPhiRoot(w.RJstarT);
+  w.JTRt = w.JT;
+  cs.applyPhiRootRight(w.JTRt, w.JTRtW);
   w.LstarInv.setZero();
-  w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(w.RJstarT.transpose());
+  w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(w.JTRt);
   w.ldlt_task.compute(w.LstarInv);
-  result_.task_pivot_ratio = choleskyPivotRatio(w.ldlt_task);
+  result_.task_pivot_ratio = w.ldlt_task.pivotRatio();
   if (!(result_.task_pivot_ratio >= taskPivotTolerance())) {
     result_.status = ControlStatus::SingularTask;
     return result_;

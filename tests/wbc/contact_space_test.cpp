@@ -70,6 +70,18 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
     t_phi.col(j) = q;
   }
   EXPECT_LT((phi - Phi).norm(), 1e-9 * Phi.norm());
+  // The right-hand form (the tick's J T Rᵀ): (Y Rᵀ)(Y Rᵀ)ᵀ = Y Φ Yᵀ, and Y Rᵀ = (R Yᵀ)ᵀ.
+  {
+    std::srand(5);
+    const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(7, k);
+    Eigen::MatrixXd YRt = Y, scratch(7, cs.rows());
+    cs.applyPhiRootRight(YRt, scratch);
+    Eigen::MatrixXd RYt = Y.transpose();
+    cs.applyPhiRoot(RYt);
+    EXPECT_LT((YRt - RYt.transpose()).norm(), 1e-12 * RYt.norm());
+    const Eigen::MatrixXd YPhiYt = Y * Phi * Y.transpose();
+    EXPECT_LT((YRt * YRt.transpose() - YPhiYt).norm(), 1e-9 * YPhiYt.norm());
+  }
   EXPECT_LT((phi_pinv - PhiPinv).norm(), 1e-9 * PhiPinv.norm());
   EXPECT_LT((ubar - Ubar).norm(), 1e-9 * Ubar.norm());
   EXPECT_LT((t_phi - AinvNcT.rightCols(k)).norm(), 1e-9 * AinvNcT.norm());
