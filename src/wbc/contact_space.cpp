@@ -215,7 +215,7 @@ bool ContactSpace::computeH() {
       }
     }
     llt_H_.compute(H_);
-    return llt_H_.pivotRatio() >= conditionTolerance();
+    return wellConditioned(llt_H_, conditionTolerance());
   }
   AabB_.noalias() = A.bottomLeftCorner(k_, 6) * B_;
   AbbB_.noalias() = A.topLeftCorner<6, 6>() * B_;
@@ -226,7 +226,7 @@ bool ContactSpace::computeH() {
     for (int b = 0; b < s; ++b) H_(leg_[a], leg_[b]) += BtAbbB_(a, b);
   }
   llt_H_.compute(H_);
-  return llt_H_.pivotRatio() >= conditionTolerance();
+  return wellConditioned(llt_H_, conditionTolerance());
 }
 
 bool ContactSpace::orthonormalizeConstraints() {
@@ -236,7 +236,7 @@ bool ContactSpace::orthonormalizeConstraints() {
   auto Cn = Cn_.topRows(d_);
   auto Wn = Wn_.leftCols(d_);
   Wn = Cn.transpose();
-  llt_H_.solveL(Wn);
+  llt_H_.matrixL().solveInPlace(Wn);
   MatrixCC M(d_, d_);
   M.noalias() = Cn * Cn.transpose();
   const Eigen::LLT<MatrixCC> llt_C(M);
@@ -313,24 +313,23 @@ void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
 }
 
 void ContactSpace::applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const {
-  llt_H_.solveL(X);
+  llt_H_.matrixL().solveInPlace(X);
   applyPi(X);
 }
 
 void ContactSpace::applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const {
   applyPi(X);
-  llt_H_.solveLT(X);
+  llt_H_.matrixU().solveInPlace(X);
 }
 
 void ContactSpace::applyPhiRootRight(Eigen::Ref<Eigen::MatrixXd> Y, Eigen::Ref<Eigen::MatrixXd> scratch) const {
-  llt_H_.solveLTRight(Y);
+  llt_H_.matrixU().solveInPlace<Eigen::OnTheRight>(Y);
   if (d_ == 0) return;
   // Y ← Y Π = Y − (Y Wn) Wnᵀ, over Y's contiguous columns: T = Y Wn (rows×d), Y −= T Wnᵀ.
   const auto Wn = Wn_.leftCols(d_);
   auto T = scratch.leftCols(d_);
-  T.setZero();
-  addProduct(T, Y, Wn, false, 1.0);
-  addProduct(Y, T, Wn, true, -1.0);
+  T.noalias() = Y * Wn;
+  Y.noalias() -= T * Wn.transpose();
 }
 
 void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {

@@ -15,7 +15,6 @@
 
 #include "robot/robot_view.hpp"
 #include "wbc/contact.hpp"
-#include "wbc/small_dense.hpp"
 
 namespace armswing::wbc {
 
@@ -179,8 +178,7 @@ class ContactSpace {
   Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> qr_base_{6, 6};
   Eigen::JacobiSVD<MatrixC6, Eigen::ColPivHouseholderQRPreconditioner> svd_base_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
-  // H = L Lᵀ.
-  SmallCholesky llt_H_;
+  Eigen::LLT<Eigen::MatrixXd> llt_H_;
   mutable Eigen::VectorXd tmp_k_;
   // Rows d of C (constraints left on q̈_a).
   int d_ = 0;

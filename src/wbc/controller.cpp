@@ -46,7 +46,7 @@ struct ModeWorkspace {
     JTRt.resize(m, robot.nu());
     JTRtW.resize(m, cs.rows());
     LstarInv.resize(m, m);
-    ldlt_task = SmallPivotedLdlt(m);
+    ldlt_task = Eigen::LDLT<Eigen::MatrixXd>(m);
     F.resize(m);
     tmp_m.resize(m);
     stance_foot = cs.contacts().size() == 1 ? foot_of_contact[0] : -1;
@@ -67,9 +67,8 @@ struct ModeWorkspace {
   // (m×m, lower triangle).
   Eigen::MatrixXd JT, JTRt, JTRtW, LstarInv;
   // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
-  // Cholesky missed the straight-kneed single support by six orders of magnitude). Eigen's LDLT
-  // algorithm in plain loops (wbc/small_dense.hpp).
-  SmallPivotedLdlt ldlt_task;
+  // Cholesky missed the straight-kneed single support by six orders of magnitude).
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_task;
   Eigen::VectorXd F, tmp_m;
   Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
   Eigen::VectorXd tau_proj;  // N*ᵀ τ_null (k)
@@ -437,7 +436,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   w.LstarInv.setZero();
   w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(w.JTRt);
   w.ldlt_task.compute(w.LstarInv);
-  result_.task_pivot_ratio = w.ldlt_task.pivotRatio();
+  result_.task_pivot_ratio = choleskyPivotRatio(w.ldlt_task);
   if (!(result_.task_pivot_ratio >= taskPivotTolerance())) {
     result_.status = ControlStatus::SingularTask;
     return result_;
