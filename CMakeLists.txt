@@ -75,6 +75,15 @@ if(benchmark_FOUND)
   endif()
 endif()
 
+# One control tick per support under callgrind (bench/callgrind/tick_callgrind.cpp), where
+# valgrind's client-request header is installed: the instruction counts of docs/performance.md.
+find_file(ARMSWING_CALLGRIND_H valgrind/callgrind.h)
+if(ARMSWING_CALLGRIND_H)
+  add_executable(armswing_tick_callgrind bench/callgrind/tick_callgrind.cpp)
+  target_link_libraries(armswing_tick_callgrind PRIVATE armswing_experiment)
+  target_compile_definitions(armswing_tick_callgrind PRIVATE ARMSWING_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
+
 # Pictures of runs (figures, snapshots, video): its own CMake file, optional parts inside.
 add_subdirectory(src/viz)
 # `armswing report` runs src/viz/report.py with the renderer built here.

@@ -4,14 +4,10 @@
 // (robot view from a copy of the world's data after mj_step1, then compute()), each case in its
 // own callgrind dump; the single-support-free case also runs N mj_step of the same state. The
 // walks up to each state run uninstrumented (--instr-atstart=no) and keep their plans in
-// /tmp/cg/plans. Not a CMake target (it needs valgrind's callgrind.h), so it is not in bench/,
-// which armswing_bench globs. Build against a Release build directory and run:
-//   cd build && c++ -O3 -DNDEBUG -std=gnu++20 -DARMSWING_SOURCE_DIR=\"$PWD/..\" \
-//     -DARMSWING_DATA_DIR=\"$PWD/../data\" -I../src -isystem /usr/include/eigen3 \
-//     ../scripts/tick_callgrind.cpp -o tick_callgrind libarmswing_experiment.a libarmswing_gait.a \
-//     libarmswing_wbc.a libarmswing_sim.a libarmswing_model.a libarmswing_robot.a -lmujoco -lyaml-cpp
+// /tmp/cg/plans. Built as build/armswing_tick_callgrind where valgrind's callgrind.h is installed
+// (its own folder, so the Google Benchmark binary's glob of bench/*.cpp leaves it out). Run:
 //   mkdir -p /tmp/cg/plans && valgrind --tool=callgrind --instr-atstart=no \
-//     --callgrind-out-file=/tmp/cg/tick.out ./tick_callgrind 20
+//     --callgrind-out-file=/tmp/cg/tick.out build/armswing_tick_callgrind 20
 //   callgrind_annotate --inclusive=yes /tmp/cg/tick.out.N   (N = 1..5; divide by 20)
 #include <valgrind/callgrind.h>
 
