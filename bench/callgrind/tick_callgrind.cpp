@@ -6,8 +6,8 @@
 // walks up to each state run uninstrumented (--instr-atstart=no) and keep their plans in
 // /tmp/cg/plans. Built as build/armswing_tick_callgrind where valgrind's callgrind.h is installed
 // (its own folder, so the Google Benchmark binary's glob of bench/*.cpp leaves it out). Run:
-//   mkdir -p /tmp/cg/plans && valgrind --tool=callgrind --instr-atstart=no \
-//     --callgrind-out-file=/tmp/cg/tick.out build/armswing_tick_callgrind 20
+//   mkdir -p /tmp/cg/plans
+//   valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file=/tmp/cg/tick.out build/armswing_tick_callgrind 20
 //   callgrind_annotate --inclusive=yes /tmp/cg/tick.out.N   (N = 1..5; divide by 20)
 #include <valgrind/callgrind.h>
 

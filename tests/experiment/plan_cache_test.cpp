@@ -47,13 +47,15 @@ TEST(PlanCache, KeyIgnoresExactlyThePlanFreeKeys) {
   EXPECT_EQ(plan_free_sets.size(), kPlanFreeKeys.size());
   for (const std::string& set : plan_free_sets) EXPECT_EQ(planCacheKey(loadConfig("", {set})), key) << set;
   // Every other key changes it.
-  for (const std::string& set : {"body.height=1.8", "gait.step_length=0.25", "gait.steps=6", "sim.timestep=0.002",
+  for (const char* set : {"body.height=1.8", "gait.step_length=0.25", "gait.steps=6", "sim.timestep=0.002",
                                  "control.task_kp=300", "control.posture_kp=30", "control.chest_yaw=free", "arms.task=bound"})
     EXPECT_NE(planCacheKey(loadConfig("", {set})), key) << set;
   // The key names every key but the plan-free ones, and the executable.
   for (const std::string& name : configKeyNames()) {
     const bool plan_free = std::find(kPlanFreeKeys.begin(), kPlanFreeKeys.end(), name) != kPlanFreeKeys.end();
-    if (!plan_free) EXPECT_NE(key.find(config_registry::leafOf(name) + ":"), std::string::npos) << name;
+    if (!plan_free) {
+      EXPECT_NE(key.find(config_registry::leafOf(name) + ":"), std::string::npos) << name;
+    }
   }
   EXPECT_NE(key.find("executable: "), std::string::npos);
 }

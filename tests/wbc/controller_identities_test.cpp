@@ -269,12 +269,16 @@ TEST_P(DoubleSupportMoment, EachFootsMomentHeldAndTasksKept) {
     for (int i = 0; i < 2; ++i) {
       const double share = rig.ref.contacts[0] == cs.contacts()[i] ? share_left : 1.0 - share_left;
       // A point contact carries no moment: its share goes to the other foot's couple residual.
-      if (cs.contacts()[i].type != wbc::ContactType::Point3) EXPECT_NEAR(m_shared[i], share * rest, 1e-3) << i;
+      if (cs.contacts()[i].type != wbc::ContactType::Point3) {
+        EXPECT_NEAR(m_shared[i], share * rest, 1e-3) << i;
+      }
     }
     // Not vacuous: with the moment free the feet's moments are far from zero here (a point
     // contact carries none), and the total is beyond the bound at the lopsided share.
     EXPECT_GT(std::max(std::abs(m_free[0]), std::abs(m_free[1])), 1.0) << "share " << share_left;
-    if (share_left < 0.1) EXPECT_GT(std::abs(total_free), 0.2 * 0.05 * weight * feet_apart);
+    if (share_left < 0.1) {
+      EXPECT_GT(std::abs(total_free), 0.2 * 0.05 * weight * feet_apart);
+    }
   }
 }
 
