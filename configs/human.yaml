@@ -1,9 +1,9 @@
 # Human gait preset: heel strike to toe-off, near-straight knees, human timing from one speed.
 #
-# Walks 20 steps at 0.8-1.2 m/s today (a 1.75 m, 73 kg body; also 1.95 m / 100 kg and a 1.55 m /
-# 50 kg female at 1.0 m/s). 1.3 m/s walks only with the stance moment limited to 12 N·m
-# (control.foot_moment=limit); the preset keeps the moment free and 1.0 m/s, not yet a
-# person's preferred 1.3 (README, "Rolling feet and human timing").
+# Walks 20 steps at 0.8-1.4 m/s today with the moment free (a 1.75 m, 73 kg body; also 1.95 m /
+# 100 kg and a 1.55 m / 50 kg female at 1.0 m/s); 1.5 and 1.7 m/s fall in the first steps, the feet
+# slipping in yaw. The preset keeps 1.0 m/s, not yet a person's preferred 1.3
+# (docs/human_gait.md).
 #
 #   gait.speed 1.0 m/s      step length and half period from the human stride time (Grieve 1968,
 #                           scaled to body.height by dynamic similarity): 0.62 m steps every
@@ -13,8 +13,9 @@
 #   feet: roll              heel strike 15° toe-up, foot flat, heel rise, toe-off 50° toe-down
 #   hip_height: legs        the pelvis-height task follows the height the legs reach with the
 #                           knees bent 10° (no commanded crouch); standing at leg_extension 0.99
-#   20 steps; stance-foot vertical moment left free (zero falls in step 3 today); pelvis and
-#                           chest keep the paper's orientation tasks (control.chest_yaw: hold)
+#   20 steps; stance-foot vertical moment left free (held at zero it walks 1.0, 1.1 and 1.3 m/s
+#                           too); pelvis and chest keep the paper's orientation tasks
+#                           (control.chest_yaw: hold)
 # One set of gains for every speed and body. Keys not listed keep their defaults.
 gait:
   type: dynamic
