@@ -330,11 +330,20 @@ def stance_moment(walk, column="moment_z"):
                     np.where(walk.support == "right", walk[f"{column}_r"], np.nan))
 
 
-# A short title of a walk from its config and summary, e.g. "Dynamic walk, stance-foot moment zero".
+# A short title of a walk from its config and summary, e.g. "Dynamic walk, stance-foot moment zero" or
+# "Dynamic walk, rolling feet, 1.1 m/s, stance-foot moment free".
 def walk_title(walk):
     gait = walk.config.get("gait.type", "")
     mode = walk.config.get("control.foot_moment", "")
     parts = [f"{gait.capitalize()} walk" if gait else "Walk"]
+    if walk.config.get("gait.feet") == "roll":
+        parts.append("rolling feet")
+    try:
+        speed = float(walk.config.get("gait.speed", 0))
+    except (TypeError, ValueError):
+        speed = 0.0
+    if speed > 0:
+        parts.append(f"{speed:g} m/s")
     if mode == "limit":
         parts.append(f"stance-foot $|m_z|$ ≤ {walk.config.get('control.foot_moment_limit', '?')} N·m")
     elif mode:
