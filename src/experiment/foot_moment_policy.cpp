@@ -1,13 +1,11 @@
 // The controller's foot-moment policy for a config's control.* keys.
 #include "experiment/foot_moment_policy.hpp"
 
-#include <algorithm>
 #include <limits>
 
 namespace armswing::experiment {
 
-wbc::FootMomentPolicy footMomentPolicy(const Config& config, double foot_width_m) {
-  const Config::Control& control = config.control;
+wbc::FootMomentPolicy footMomentPolicy(const Config::Control& control, double foot_width_m, double feet_friction) {
   wbc::FootMomentPolicy policy;
   policy.limited = control.foot_moment != FootMomentMode::Free;
   policy.limit_Nm = control.foot_moment == FootMomentMode::Limit ? control.foot_moment_limit : 0.0;
@@ -16,10 +14,7 @@ wbc::FootMomentPolicy footMomentPolicy(const Config& config, double foot_width_m
     policy.share = control.foot_moment_share;
   }
   policy.double_support = control.foot_moment_phases == FootMomentPhases::All;
-  // The feet take the lowest friction of the floor and its patch (sim/world.cpp).
-  double mu = config.ground.friction;
-  if (config.ground.patch_friction > 0.0) mu = std::min(mu, config.ground.patch_friction);
-  policy.edge_yaw_friction_m = control.edge_friction * mu * 0.5 * foot_width_m;
+  policy.edge_yaw_friction_m = control.edge_friction * feet_friction * 0.5 * foot_width_m;
   return policy;
 }
 

@@ -96,7 +96,7 @@ DryRunRig WalkSession::dryRunRig() {
 
 void WalkSession::configureController(bool walking) {
   // Planning leaves the foot moment free, so every foot-moment condition walks the same plan.
-  controller_->setFootMomentPolicy(walking ? footMomentPolicy(config_, human_.foot_width_m) : wbc::FootMomentPolicy{});
+  controller_->setFootMomentPolicy(walking ? footMomentPolicy(config_.control, human_.foot_width_m, world_->feetFriction()) : wbc::FootMomentPolicy{});
   // Arm joints with their own posture stiffness (critically damped) while walking.
   for (std::size_t i = 0; i < human_.joints.size(); ++i) {
     const double kp = armPostureKp(config_.control, human_.joints[i].name);

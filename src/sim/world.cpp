@@ -20,6 +20,10 @@ int requireId(const mjModel* m, int type, const char* name) {
 
 }  // namespace
 
+double WorldOptions::feetFriction() const {
+  return patch_friction > 0.0 ? std::min(friction, patch_friction) : friction;
+}
+
 World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(model)) {
   namespace names = armswing::model::names;
   mjModel* m = model_.get();
@@ -38,7 +42,6 @@ World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(mod
   ground_geoms_ = {floor_geom_, requireId(m, mjOBJ_GEOM, names::kFloorBeforeGeom),
                    requireId(m, mjOBJ_GEOM, names::kFloorPatchGeom), requireId(m, mjOBJ_GEOM, names::kFloorAfterGeom)};
   for (int g : ground_geoms_) m->geom_friction[3 * g] = options.friction;
-  double foot_friction = options.friction;
   if (options.patch_friction > 0.0) {
     // The plane gives way to three abutting boxes whose tops are the floor: x < start, the patch
     // [start, start + length], and beyond. A foot across a seam touches both sides.
@@ -60,9 +63,9 @@ World::World(ModelPtr model, const WorldOptions& options) : model_(std::move(mod
       m->geom_sameframe[g] = 0;
     }
     m->geom_friction[3 * ground_geoms_[2]] = options.patch_friction;
-    foot_friction = std::min(foot_friction, options.patch_friction);
   }
-  for (int g : foot_geom_) m->geom_friction[3 * g] = foot_friction;
+  feet_friction_ = options.feetFriction();
+  for (int g : foot_geom_) m->geom_friction[3 * g] = feet_friction_;
   data_.reset(mj_makeData(m));
   mj_forward(m, data_.get());
 }

@@ -20,6 +20,10 @@ struct WorldOptions {
   // A floor patch of another friction along x: friction (negative = no patch), near edge x (m),
   // length (m). The floor is then three abutting boxes; a foot across a seam touches both.
   double patch_friction = -1.0, patch_start = 1.0, patch_length = 0.5;
+
+  // The friction coefficient the feet get: MuJoCo mixes two geoms' friction by their maximum, so
+  // the feet carry the lowest ground friction, the floor's or (with a patch) the patch's.
+  double feetFriction() const;
 };
 
 // The ground's wrench on one foot, summed over its contacts.
@@ -52,6 +56,8 @@ class World {
 
   // The MuJoCo model (the controller's model too).
   const mjModel* model() const { return model_.get(); }
+  // The feet's friction coefficient (WorldOptions::feetFriction).
+  double feetFriction() const { return feet_friction_; }
   // The simulation state.
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -92,6 +98,7 @@ class World {
   DataPtr data_;
   std::array<int, 2> sole_site_{}, foot_geom_{};
   int floor_geom_ = -1, pelvis_body_ = -1;
+  double feet_friction_ = 1.0;
   // Every geom that can be the ground: plane, box before, patch box, box after.
   std::array<int, 4> ground_geoms_{};
 };

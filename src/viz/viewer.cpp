@@ -295,7 +295,8 @@ void Viewer::handleMouse() {
 
 void Viewer::applyPolicy(double t_s) {
   if (!session_) return;
-  wbc::FootMomentPolicy policy = experiment::footMomentPolicy(config_, session_->human().foot_width_m);
+  wbc::FootMomentPolicy policy = experiment::footMomentPolicy(config_.control, session_->human().foot_width_m,
+                                                                   session_->world().feetFriction());
   if (std::isfinite(ramp_t0_)) {
     policy.limit_Nm = rampBound(ramp_t0_, t_s);
     if (policy.limit_Nm <= 0.0) ramp_t0_ = NAN;

@@ -31,9 +31,9 @@ nlohmann::json zeroMomentWalk(const std::string& phases, RunSummary& s) {
 TEST(FootMomentPhases, KeyTakesSingleOrAllOntoThePolicy) {
   const Config c = parseConfig("control:\n  foot_moment: zero\n  foot_moment_phases: all\n", "t.yaml", {});
   EXPECT_EQ(c.control.foot_moment_phases, FootMomentPhases::All);
-  EXPECT_TRUE(footMomentPolicy(c, 0.1).double_support);
+  EXPECT_TRUE(footMomentPolicy(c.control, 0.1, 1.0).double_support);
   EXPECT_EQ(Config{}.control.foot_moment_phases, FootMomentPhases::Single);
-  EXPECT_FALSE(footMomentPolicy(Config{}, 0.1).double_support);
+  EXPECT_FALSE(footMomentPolicy(Config{}.control, 0.1, 1.0).double_support);
   try {
     parseConfig("control:\n  foot_moment_phases: double\n", "t.yaml", {});
     FAIL() << "no error";

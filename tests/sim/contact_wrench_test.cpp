@@ -283,6 +283,7 @@ TEST(FloorPatch, FeetOverThePatchTouchOnlyThePatch) {
         {"ground.friction=0.9", "ground.patch_friction=0.3", over ? "ground.patch_start=-0.5" : "ground.patch_start=2",
          "ground.patch_length=1"});
     experiment::WalkSession session(config);
+    EXPECT_DOUBLE_EQ(session.world().feetFriction(), 0.3);  // the lower of the floor's and the patch's
     for (int i = 0; i < 200; ++i) session.tick();
     const mjModel* m = session.world().model();
     const mjData* d = session.world().data();

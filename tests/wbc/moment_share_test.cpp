@@ -16,6 +16,7 @@
 #include "experiment/foot_moment_policy.hpp"
 #include "model/human_model.hpp"
 #include "robot/robot_view.hpp"
+#include "sim/world.hpp"
 #include "wbc/controller.hpp"
 
 namespace armswing {
@@ -123,21 +124,27 @@ TEST(MomentShare, ConfigKeysMapOntoThePolicyAndTheArmGains) {
   experiment::Config c;
   c.control.foot_moment = experiment::FootMomentMode::Share;
   c.control.foot_moment_share = 0.7;
-  const wbc::FootMomentPolicy p = experiment::footMomentPolicy(c, 0.1);
+  const wbc::FootMomentPolicy p = experiment::footMomentPolicy(c.control, 0.1, 1.0);
   EXPECT_TRUE(p.limited);
   EXPECT_TRUE(std::isinf(p.limit_Nm));
   EXPECT_DOUBLE_EQ(p.share, 0.7);
   // The paper's modes keep the whole moment's share.
   c.control.foot_moment = experiment::FootMomentMode::Limit;
-  EXPECT_DOUBLE_EQ(experiment::footMomentPolicy(c, 0.1).share, 1.0);
-  // The edge's yaw friction: margin × the lowest floor friction × half the sole's width.
+  EXPECT_DOUBLE_EQ(experiment::footMomentPolicy(c.control, 0.1, 1.0).share, 1.0);
+  // The edge's yaw friction: margin × the feet's friction × half the sole's width; the feet get
+  // the lowest ground friction, the floor's or the patch's.
   c.control.edge_friction = 0.5;
-  c.ground.friction = 0.8;
-  EXPECT_DOUBLE_EQ(experiment::footMomentPolicy(c, 0.1).edge_yaw_friction_m, 0.5 * 0.8 * 0.05);
-  c.ground.patch_friction = 0.2;
-  EXPECT_DOUBLE_EQ(experiment::footMomentPolicy(c, 0.1).edge_yaw_friction_m, 0.5 * 0.2 * 0.05);
+  sim::WorldOptions ground;
+  ground.friction = 0.8;
+  EXPECT_DOUBLE_EQ(experiment::footMomentPolicy(c.control, 0.1, ground.feetFriction()).edge_yaw_friction_m,
+                   0.5 * 0.8 * 0.05);
+  ground.patch_friction = 0.2;
+  EXPECT_DOUBLE_EQ(experiment::footMomentPolicy(c.control, 0.1, ground.feetFriction()).edge_yaw_friction_m,
+                   0.5 * 0.2 * 0.05);
+  ground.patch_friction = 1.5;
+  EXPECT_DOUBLE_EQ(ground.feetFriction(), 0.8);
   c.control.edge_friction = 0.0;
-  EXPECT_EQ(experiment::footMomentPolicy(c, 0.1).edge_yaw_friction_m, 0.0);
+  EXPECT_EQ(experiment::footMomentPolicy(c.control, 0.1, 1.0).edge_yaw_friction_m, 0.0);
   c.control.shoulder_flex_kp = 4.0;
   c.control.shoulder_kp = 1600.0;
   EXPECT_DOUBLE_EQ(experiment::armPostureKp(c.control, "shoulder_flex_l"), 4.0);
