@@ -1,6 +1,7 @@
 // The control tick (state in, torques out: the robot view taking the world's mj_step1 results +
 // all priority levels) on the default human, in double and single support, with flat soles and
-// with heel or toe line contacts (the general contact path and a mixed pair), beside one mj_step
+// with heel or toe line contacts (the general contact path: a toe line alone, heel and toe lines;
+// and a mixed pair), beside one mj_step
 // of the same model, the real-time factor of a whole walk and the time it takes to plan it. Run: build/armswing_bench
 #include <benchmark/benchmark.h>
 
@@ -31,7 +32,7 @@ std::unique_ptr<WalkSession> sessionAt(double t, const char* foot_moment = "free
 
 // Which contacts the benchmarked tick uses: the walk's own (flat soles), or, on the same state,
 // the stance feet on heel or toe edges (Line5, the contact kinds of heel-to-toe walking).
-enum class Feet { AsWalked, StanceToeLine, HeelLineAndFlat };
+enum class Feet { AsWalked, StanceToeLine, HeelLineAndFlat, HeelLineAndToeLine };
 
 // One benchmarked tick, kept out of line so that callgrind can count it alone
 // (--toggle-collect='*benchTick*').
@@ -57,6 +58,9 @@ void controlTick(benchmark::State& state, double t, const char* foot_moment, Fee
     if (ref.contacts[foot].type == ContactType::None) continue;
     if (feet == Feet::StanceToeLine) ref.contacts[foot] = {ContactType::Line5, frames.toe_site[foot]};
     if (feet == Feet::HeelLineAndFlat && foot == 0) ref.contacts[foot] = {ContactType::Line5, frames.heel_site[foot]};
+    if (feet == Feet::HeelLineAndToeLine) {
+      ref.contacts[foot] = {ContactType::Line5, foot == 0 ? frames.heel_site[foot] : frames.toe_site[foot]};
+    }
   }
   for (auto _ : state) {
     benchmark::DoNotOptimize(benchTick(robot, d, s->controller(), ref));
@@ -71,6 +75,10 @@ void BM_ControlTick_ToeLineSingleSupportZeroMoment(benchmark::State& state) {
 }
 void BM_ControlTick_HeelLineAndFlatDoubleSupport(benchmark::State& state) {
   controlTick(state, 2.4, "free", Feet::HeelLineAndFlat);
+}
+
+void BM_ControlTick_HeelLineAndToeLineDoubleSupport(benchmark::State& state) {
+  controlTick(state, 2.4, "free", Feet::HeelLineAndToeLine);
 }
 
 void BM_MjStep(benchmark::State& state) {
@@ -115,6 +123,7 @@ BENCHMARK(BM_ControlTick_SingleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlTick_SingleSupportZeroMoment)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlTick_ToeLineSingleSupportZeroMoment)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControlTick_HeelLineAndFlatDoubleSupport)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControlTick_HeelLineAndToeLineDoubleSupport)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MjStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DynamicWalkRealTimeFactor)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_DynamicWalkPlanning)->Unit(benchmark::kMillisecond)->Iterations(2);

@@ -1,6 +1,6 @@
-// Instruction counts of one control tick per support, for callgrind: the five states of
+// Instruction counts of one control tick per support, for callgrind: the six states of
 // bench/control_tick_bench.cpp (static preset; double support at 2.4 s, single support at 3.4 s
-// with the moment free and zero, the stance toe line alone, heel line + flat sole), N ticks each
+// with the moment free and zero, the stance toe line alone, heel line + flat sole, heel line + toe line), N ticks each
 // (robot view from a copy of the world's data after mj_step1, then compute()), each case in its
 // own callgrind dump; the single-support-free case also runs N mj_step of the same state. The
 // walks up to each state run uninstrumented (--instr-atstart=no) and keep their plans in
@@ -8,7 +8,7 @@
 // (its own folder, so the Google Benchmark binary's glob of bench/*.cpp leaves it out). Run:
 //   mkdir -p /tmp/cg/plans
 //   valgrind --tool=callgrind --instr-atstart=no --callgrind-out-file=/tmp/cg/tick.out build/armswing_tick_callgrind 20
-//   callgrind_annotate --inclusive=yes /tmp/cg/tick.out.N   (N = 1..5; divide by 20)
+//   callgrind_annotate --inclusive=yes /tmp/cg/tick.out.N   (N = 1..6; divide by 20)
 #include <valgrind/callgrind.h>
 
 #include <cstdio>
@@ -27,7 +27,7 @@ using experiment::SessionStatus;
 using experiment::WalkSession;
 
 // Which contacts the counted tick uses (as in bench/control_tick_bench.cpp).
-enum class Feet { AsWalked, StanceToeLine, HeelLineAndFlat };
+enum class Feet { AsWalked, StanceToeLine, HeelLineAndFlat, HeelLineAndToeLine };
 
 // One counted state: dump name, walk time (s), control.foot_moment, contacts.
 struct Case {
@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
                         {"single_free", 3.4, "free", Feet::AsWalked},
                         {"single_zero", 3.4, "zero", Feet::AsWalked},
                         {"toe_line", 3.4, "zero", Feet::StanceToeLine},
-                        {"heel_flat", 2.4, "free", Feet::HeelLineAndFlat}};
+                        {"heel_flat", 2.4, "free", Feet::HeelLineAndFlat},
+                        {"heel_toe", 2.4, "free", Feet::HeelLineAndToeLine}};
   double sink = 0;
   for (const Case& c : cases) {
     const auto config = experiment::loadConfig(std::string(ARMSWING_SOURCE_DIR) + "/configs/static.yaml",
@@ -75,6 +76,9 @@ int main(int argc, char** argv) {
       if (c.feet == Feet::StanceToeLine) ref.contacts[foot] = {wbc::ContactType::Line5, frames.toe_site[foot]};
       if (c.feet == Feet::HeelLineAndFlat && foot == 0) {
         ref.contacts[foot] = {wbc::ContactType::Line5, frames.heel_site[foot]};
+      }
+      if (c.feet == Feet::HeelLineAndToeLine) {
+        ref.contacts[foot] = {wbc::ContactType::Line5, foot == 0 ? frames.heel_site[foot] : frames.toe_site[foot]};
       }
     }
     sink += benchTick(robot, d, s->controller(), ref)[0];  // first use of this contact set

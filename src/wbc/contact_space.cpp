@@ -13,6 +13,16 @@ int totalRows(const std::vector<Contact>& contacts) {
   return c;
 }
 
+// Appends to `cols` the actuated indices (dof − 6) of the dofs of the bodies from `site`'s body up
+// to the base: the only columns where mj_jac's Jacobian of that site is not exactly zero.
+void appendLegColumns(const mjModel* m, int site, std::vector<int>& cols) {
+  for (int b = m->site_bodyid[site]; b > 0; b = m->body_parentid[b]) {
+    for (int j = 0; j < m->body_dofnum[b]; ++j) {
+      if (m->body_dofadr[b] + j >= 6) cols.push_back(m->body_dofadr[b] + j - 6);
+    }
+  }
+}
+
 }  // namespace
 
 ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> contacts)
@@ -45,25 +55,20 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   if (n_ != k_ + 6) throw std::logic_error("ContactSpace: expects a free-floating base (nv = nu + 6)");
   int row = 0;
   for (const Contact& ct : contacts_) offset_.push_back(row), row += contactRows(ct.type);
+  // B₀'s columns: the first foot's leg (fast path: B depends on the first contact alone), or the
+  // legs of every contact (general path; two contacts are on two feet, so their legs are apart).
+  const mjModel* m = robot.model();
+  for (size_t i = 0; i < (fast_ ? 1 : contacts_.size()); ++i) appendLegColumns(m, contacts_[i].site, leg_);
   if (fast_) {
-    // The first foot's leg: the dofs of the bodies from its site up to the base (mj_jac leaves
-    // every other column of its Jacobian exactly zero).
-    const mjModel* m = robot.model();
-    for (int b = m->site_bodyid[contacts_[0].site]; b > 0; b = m->body_parentid[b]) {
-      for (int j = 0; j < m->body_dofnum[b]; ++j) {
-        if (m->body_dofadr[b] + j >= 6) leg_.push_back(m->body_dofadr[b] + j - 6);
-      }
-    }
     d_ = c_ - 6;
   } else {
-    for (int a = 0; a < k_; ++a) leg_.push_back(a);
-    AabN_.resize(k_, 6);
-    E_.resize(k_, 6);
-    Wt_.resize(6, k_);
+    Et_.resize(k_, 6);
+    Nt_.resize(6, 6);
+    JNt_.resize(n_, 6);
   }
   const int s = static_cast<int>(leg_.size());
   B_.resize(6, s);
-  Jleg_.resize(6, s);
+  Jleg_.resize(c_, s);
   AbbB_.resize(6, s);
   AabB_.resize(k_, s);
   BtAbbB_.resize(s, s);
@@ -108,8 +113,8 @@ bool ContactSpace::computeFastBase() {
   const int s = static_cast<int>(leg_.size());
   lu_base_.compute(Jc_.topLeftCorner<6, 6>());
   if (!(lu_base_.rcond() >= conditionTolerance())) return false;
-  for (int a = 0; a < s; ++a) Jleg_.col(a) = Jc_.col(6 + leg_[a]).head<6>();
-  B_ = lu_base_.solve(Jleg_);
+  for (int a = 0; a < s; ++a) Jleg_.col(a).head<6>() = Jc_.col(6 + leg_[a]).head<6>();
+  B_ = lu_base_.solve(Jleg_.topRows<6>());
   B_ *= -1.0;
   if (d_ == 0) return true;
   // Internal wrenches: the second contact's rows y are free; the first contact carries the
@@ -138,85 +143,85 @@ bool ContactSpace::computeFastBase() {
 
 bool ContactSpace::computeGeneralBase() {
   // J_b = J_c,base (c×6) of rank r: J_b⁺ (6×c), N_b (6×(6−r), its null space) and, for rows left
-  // over (d = c − r > 0), U⊥ (c×d, its left null space). One contact (c ≤ 6, full row rank): a
-  // Householder QR of J_bᵀ = Q R, J_b⁺ = Q_c R⁻ᵀ, N_b = the last 6 − c columns of Q. Otherwise
-  // (two contacts, or a rank the QR's pivots do not show as full) the SVD: J_b⁺ = V_r Σ_r⁻¹ U_rᵀ,
-  // N_b = V_{r..5}, U⊥ = U_{r..c−1}.
+  // over (d = c − r > 0), U⊥ (c×d, its left null space). Full row rank (c ≤ 6): a Householder QR of
+  // J_bᵀ = Q R, J_b⁺ = Q_c R⁻ᵀ, N_b = the last 6 − c columns of Q. Full column rank (c > 6): of
+  // J_b = Q R, J_b⁺ = R⁻¹ Q_6ᵀ, U⊥ = the last c − 6 columns of Q. Otherwise (a rank the QR's pivots
+  // do not show as full) the SVD: J_b⁺ = V_r Σ_r⁻¹ U_rᵀ, N_b = V_{r..5}, U⊥ = U_{r..c−1}.
   const double tol = conditionTolerance();
   Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxContactRows> pinv(6, c_);
   Eigen::Matrix<double, 6, 6> basis;  // N_b in its last 6 − r columns
+  MatrixCC left(c_, c_);              // U⊥ in its last c − r columns
   int r = c_;
-  bool full_row_rank = false;
+  bool full_rank = false;
+  const auto fullPivots = [tol](const auto& qr, int n) {
+    const auto diag = qr.matrixQR().diagonal().head(n).cwiseAbs();
+    return diag.minCoeff() >= tol * diag.maxCoeff();
+  };
   if (c_ <= 6) {
     qr_base_.compute(Jc_.leftCols<6>().transpose());
-    const auto R = qr_base_.matrixQR().topLeftCorner(c_, c_).template triangularView<Eigen::Upper>();
-    const auto diag = qr_base_.matrixQR().diagonal().head(c_).cwiseAbs();
-    full_row_rank = diag.minCoeff() >= tol * diag.maxCoeff();
-    if (full_row_rank) {
+    full_rank = fullPivots(qr_base_, c_);
+    if (full_rank) {
       basis = qr_base_.householderQ();
       pinv = basis.leftCols(c_);
-      R.transpose().template solveInPlace<Eigen::OnTheRight>(pinv);
+      qr_base_.matrixQR().topLeftCorner(c_, c_).template triangularView<Eigen::Upper>().transpose().template solveInPlace<Eigen::OnTheRight>(pinv);
+    }
+  } else {
+    qr_rows_.compute(Jc_.leftCols<6>());
+    full_rank = fullPivots(qr_rows_, 6);
+    if (full_rank) {
+      r = 6;
+      left = qr_rows_.householderQ();
+      pinv = left.leftCols<6>().transpose();
+      qr_rows_.matrixQR().topLeftCorner<6, 6>().template triangularView<Eigen::Upper>().solveInPlace(pinv);
     }
   }
-  if (!full_row_rank) {
+  if (!full_rank) {
     svd_base_.compute(Jc_.leftCols<6>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
     const auto& sigma = svd_base_.singularValues();
     r = 0;
     while (r < sigma.size() && sigma[r] > tol * sigma[0]) ++r;
     basis = svd_base_.matrixV();
-    pinv.noalias() = basis.leftCols(r) * sigma.head(r).cwiseInverse().asDiagonal() *
-                     svd_base_.matrixU().leftCols(r).transpose();
+    left = svd_base_.matrixU();
+    pinv.noalias() = basis.leftCols(r) * sigma.head(r).cwiseInverse().asDiagonal() * left.leftCols(r).transpose();
   }
   d_ = c_ - r;
-  // B₀ = −J_b⁺ J_c,act.
-  B_.noalias() = -pinv * Jc_.rightCols(k_);
-  const int f = 6 - r;
-  if (f > 0) {
-    // Move the free base directions N_b A-orthogonally out of T: B = B₀ − N_b F⁻¹ Eᵀ.
+  f_ = 6 - r;
+  // B₀ = −J_b⁺ J_c,act on the legs' columns.
+  const int s = static_cast<int>(leg_.size());
+  for (int a = 0; a < s; ++a) Jleg_.col(a) = Jc_.col(6 + leg_[a]);
+  B_.noalias() = -pinv * Jleg_;
+  if (f_ > 0) {
+    // The free base directions N_b, moved A-orthogonally out of T: E = A_ab N_b + B₀ᵀ A_bb N_b,
+    // F = N_bᵀ A_bb N_b = L_F L_Fᵀ, Ẽ = E L_F⁻ᵀ, Ñ = N_b L_F⁻ᵀ.
     const Eigen::MatrixXd& A = robot_.A();
-    const auto Nb = basis.rightCols(f);
-    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> AbbN(6, f);
+    const auto Nb = basis.rightCols(f_);
+    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> AbbN(6, f_);
     AbbN.noalias() = A.topLeftCorner<6, 6>() * Nb;
-    AabN_.leftCols(f).noalias() = A.bottomLeftCorner(k_, 6) * Nb;
-    E_.leftCols(f) = AabN_.leftCols(f);
-    E_.leftCols(f).noalias() += B_.transpose() * AbbN;
-    Matrix66 F(f, f);
+    auto E = Et_.leftCols(f_);
+    E.noalias() = A.bottomLeftCorner(k_, 6) * Nb;
+    for (int a = 0; a < s; ++a) E.row(leg_[a]).noalias() += B_.col(a).transpose() * AbbN;
+    Matrix66 F(f_, f_);
     F.noalias() = Nb.transpose() * AbbN;
     const Eigen::LLT<Matrix66> llt_F(F);
     if (!wellConditioned(llt_F, tol)) return false;
-    Matrix66 FinvNbT = Nb.transpose();
-    llt_F.solveInPlace(FinvNbT);
-    B_.noalias() -= FinvNbT.transpose() * E_.leftCols(f).transpose();
+    llt_F.matrixU().solveInPlace<Eigen::OnTheRight>(E);
+    Nt_ = Nb;
+    llt_F.matrixU().solveInPlace<Eigen::OnTheRight>(Nt_);
   }
   if (d_ == 0) return true;
   // C = U⊥ᵀ J_c,act; Z = U⊥.
-  const auto U = svd_base_.matrixU();
-  Cn_.topRows(d_).noalias() = U.rightCols(d_).transpose() * Jc_.rightCols(k_);
-  Zint_.leftCols(d_) = U.rightCols(d_);
+  const auto U = left.rightCols(d_);
+  Cn_.topRows(d_).noalias() = U.transpose() * Jc_.rightCols(k_);
+  Zint_.leftCols(d_) = U;
   return true;
 }
 
 bool ContactSpace::computeH() {
-  // H = TᵀAT = A_aa + A_ab B + Bᵀ A_ba + Bᵀ A_bb B (fast path: A_aa changed on the leg rows and
-  // columns only).
+  // H₀ = T₀ᵀAT₀ = A_aa + A_ab B₀ + B₀ᵀ A_ba + B₀ᵀ A_bb B₀, A_aa changed on the leg rows and columns
+  // only; then H = H₀ − Ẽ Ẽᵀ where the contacts leave base directions free (general path).
   const int s = static_cast<int>(leg_.size());
   const Eigen::MatrixXd& A = robot_.A();
   H_ = A.bottomRightCorner(k_, k_);
-  if (!fast_) {
-    // B fills every column: H = A_aa + W B + (W B)ᵀ with W = A_ab + ½ Bᵀ A_bb, entry by entry
-    // from Wᵀ = A_ba + ½ A_bb B (6×k): H(i, j) += Wᵀ_i·B_j + Wᵀ_j·B_i, six-term sums.
-    Wt_ = A.topRightCorner(6, k_);
-    Wt_.noalias() += 0.5 * A.topLeftCorner<6, 6>().lazyProduct(B_);
-    for (int j = 0; j < k_; ++j) {
-      for (int i = j; i < k_; ++i) {
-        const double h = H_(i, j) + Wt_.col(i).dot(B_.col(j).head<6>()) + Wt_.col(j).dot(B_.col(i).head<6>());
-        H_(i, j) = h;
-        H_(j, i) = h;
-      }
-    }
-    llt_H_.compute(H_);
-    return wellConditioned(llt_H_, conditionTolerance());
-  }
   AabB_.noalias() = A.bottomLeftCorner(k_, 6) * B_;
   AbbB_.noalias() = A.topLeftCorner<6, 6>() * B_;
   BtAbbB_.noalias() = B_.transpose() * AbbB_;
@@ -225,6 +230,8 @@ bool ContactSpace::computeH() {
     H_.row(leg_[a]) += AabB_.col(a).transpose();
     for (int b = 0; b < s; ++b) H_(leg_[a], leg_[b]) += BtAbbB_(a, b);
   }
+  // One outer product per free direction: each is exactly symmetric, so H stays so.
+  for (int l = 0; l < f_; ++l) H_.noalias() -= Et_.col(l) * Et_.col(l).transpose();
   llt_H_.compute(H_);
   return wellConditioned(llt_H_, conditionTolerance());
 }
@@ -276,22 +283,25 @@ void ContactSpace::wrenchFunctional(const Eigen::Ref<const Eigen::VectorXd>& w, 
 }
 
 void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const {
+  // J T = J_act + J_base B₀ (on the leg columns) − (J_base Ñ) Ẽᵀ.
   JT = J.rightCols(k_);
-  if (!fast_) {  // B fills every column
-    JT.noalias() += J.leftCols<6>().lazyProduct(B_);
-    return;
-  }
   for (size_t a = 0; a < leg_.size(); ++a) JT.col(leg_[a]).noalias() += J.leftCols<6>() * B_.col(a);
+  if (f_ == 0) return;
+  for (Eigen::Index r0 = 0; r0 < J.rows(); r0 += JNt_.rows()) {
+    const Eigen::Index rows = std::min(JNt_.rows(), J.rows() - r0);
+    auto JNt = JNt_.topLeftCorner(rows, f_);
+    JNt.noalias() = J.middleRows(r0, rows).leftCols<6>() * Nt_;
+    JT.middleRows(r0, rows).noalias() -= JNt * Et_.leftCols(f_).transpose();
+  }
 }
 
 void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const {
   q.tail(k_) = qa;
-  if (!fast_) {  // B fills every column
-    q.head<6>().noalias() = B_ * qa;
-    return;
-  }
   q.head<6>().setZero();
   for (size_t a = 0; a < leg_.size(); ++a) q.head<6>() += B_.col(a) * qa[leg_[a]];
+  if (f_ == 0) return;
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> e = Et_.leftCols(f_).transpose() * qa;
+  q.head<6>().noalias() -= Nt_ * e;
 }
 
 void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {

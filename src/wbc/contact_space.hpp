@@ -62,11 +62,13 @@ bool wellConditioned(const Decomposition& dec, double tol) {
 //   Φ⁺ = P H P,  Ū = A⁻¹N_cᵀSᵀΦ⁺ = T P,  A⁻¹N_cᵀSᵀ = T Φ.
 // Fast path (first contact Sole6): B = −J_c1,base⁻¹ J_c1,act (6×k) is zero outside the s columns
 // of the first foot's leg and is stored and applied as those columns only; C = J_c2 T.
-// General path (first contact Line5 or Point3): with the SVD of the stacked base block
-// J_b = J_c,base (c×6, rank r), J_b⁺, N_b (6×(6−r), its null space) and U⊥ (c×(c−r), its left
-// null space), B = −J_b⁺J_c,act − N_b F⁻¹ Eᵀ, F = N_bᵀA_bbN_b, E = (T₀ᵀ A)[N_b; 0] with
-// T₀ = [−J_b⁺J_c,act; I] (the base directions the contacts leave free, moved A-orthogonally
-// out of T), and C = U⊥ᵀ J_c,act.
+// General path (first contact Line5 or Point3): with J_b = J_c,base (c×6, rank r), its
+// pseudo-inverse J_b⁺, N_b (6×(6−r), its null space) and U⊥ (c×(c−r), its left null space),
+// B = B₀ − N_b F⁻¹ Eᵀ with B₀ = −J_b⁺J_c,act, F = N_bᵀA_bbN_b, E = (T₀ᵀ A)[N_b; 0] and
+// T₀ = [B₀; I] (the base directions the contacts leave free, moved A-orthogonally out of T), and
+// C = U⊥ᵀ J_c,act. B₀ is zero outside the s columns of the contacts' legs and is stored as those
+// columns; the completion is kept as its factors Ñ = N_b L_F⁻ᵀ (6×f) and Ẽ = E L_F⁻ᵀ (k×f), f = 6 − r,
+// F = L_F L_Fᵀ, so B = B₀ − Ñ Ẽᵀ and H = T₀ᵀAT₀ − Ẽ Ẽᵀ are applied, never formed densely.
 // Why: with Q (k×(k−d)) an orthonormal basis of null C, Z = [T Q, [N_b; 0]] spans null J_c and
 // ZᵀAZ is block-diagonal, so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ gives, as S Z = [Q, 0], Φ = Q (QᵀHQ)⁻¹ Qᵀ,
 // the H-constrained inverse of H on null C (= L⁻ᵀΠL⁻¹), whose pseudo-inverse is P H P. The dense
@@ -138,9 +140,10 @@ class ContactSpace {
   // Fast path: B from the first contact's 6×6 base block, C = J_c2 T, Z from the rigid transport
   // of the second contact's wrench to the first. False if J_c1,base is near-singular.
   bool computeFastBase();
-  // General path: B, C and Z from the SVD of the stacked base block. False if F is near-singular.
+  // General path: B₀, Ñ, Ẽ, C and Z from a QR or the SVD of the stacked base block. False if F is
+  // near-singular.
   bool computeGeneralBase();
-  // H = Tᵀ A T from B on the leg columns. False if H is near-singular.
+  // H = Tᵀ A T from B₀ on the leg columns and, in the general path, Ẽ. False if H is near-singular.
   bool computeH();
   // Cn, Wn from C (d×k, in Cn_): orthonormalized rows of C and columns of W = L⁻¹Cᵀ.
   bool orthonormalizeConstraints();
@@ -162,20 +165,25 @@ class ContactSpace {
   Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, xb_;
   Eigen::LLT<Eigen::MatrixXd> llt_c_;
   mutable Eigen::VectorXd tmp_n_, tmp_n2_, tmp_c_;
-  // Actuated indices of the columns B may fill, s: the first foot's leg joints (fast path), or all
-  // k (general path).
+  // Actuated indices of the columns B₀ may fill, s: the first foot's leg joints (fast path), or the
+  // legs of every contact (general path), each leg from its foot up.
   std::vector<int> leg_;
-  // Reduced coordinates: B on the leg columns (6×s), H (k×k); Cn (d×k) and Wn (k×d) with
+  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); Cn (d×k) and Wn (k×d) with
   // orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and Π = I − Wn Wnᵀ.
-  // Scratch: J_c1 on the leg columns and A_bb B (6×s), A_ab B (k×s), BᵀA_bbB (s×s).
+  // Scratch: J_c,act on the leg columns (c×s), A_bb B₀ (6×s), A_ab B₀ (k×s), B₀ᵀA_bbB₀ (s×s).
   Eigen::MatrixXd B_, H_, Cn_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
-  // General path scratch: A_ab N_b and E (k×(6−r)), Wᵀ = A_ba + ½ A_bb B (6×k).
-  Eigen::MatrixXd AabN_, E_;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> Wt_;
+  // General path, base directions the contacts leave free (f of them): Ẽ (k×f, stored k×6) and
+  // Ñ (6×f), and scratch for J_base Ñ in reduce() (n×6, taken in blocks of n rows).
+  Eigen::MatrixXd Et_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> Nt_;
+  mutable Eigen::MatrixXd JNt_;
+  int f_ = 0;
   // Internal wrenches Z (c×d, stored c×12).
   MatrixCC Zint_;
-  // Householder QR of J_bᵀ (one contact) and SVD of J_b (otherwise), general path.
+  // General path: Householder QRs of J_bᵀ (one contact, c ≤ 6) and of J_b (c > 6), and the SVD of
+  // J_b where their pivots do not show a full rank.
   Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> qr_base_{6, 6};
+  Eigen::HouseholderQR<MatrixC6> qr_rows_{kMaxContactRows, 6};
   Eigen::JacobiSVD<MatrixC6, Eigen::ColPivHouseholderQRPreconditioner> svd_base_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
   Eigen::LLT<Eigen::MatrixXd> llt_H_;
