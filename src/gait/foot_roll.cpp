@@ -20,8 +20,22 @@ namespace {
 // so the landing heel is loaded from its first tick (a ZMP still at the rear toe asked it to pull).
 constexpr double kHeelStrikeLoad = 0.3;
 
-// Fraction of the swing by which the swing sole has reached its heel-strike pitch.
-constexpr double kSwingPitchDone = 0.85;
+// Fraction of the swing by which the swing sole has reached its heel-strike pitch, and by which its
+// centre has come down to its heel-strike height (the swing bump still lifts it). A sole that comes
+// down and levels early keeps the swing knee from folding behind the hip (79-83° at 0.8-1.4 m/s
+// with 0.85 and the height following the advance; 70-76° now, people about 66°); from 1.5 m/s
+// that fold, and its extension against the stance toe at heel rise, tipped the toe into a yaw slip.
+// The closing step's swing, which lands flat beside the stance foot, keeps 0.85 and the height on
+// the advance.
+constexpr double kSwingPitchDone = 0.7;
+constexpr double kSwingDropDone = 0.7;
+constexpr double kClosingSwingPitchDone = 0.85;
+
+// The last stance before the closing step toes off by this share of gait.toe_off: the closing step
+// is a short one beside the stance foot, and the body is braking to its stop. With the full 50° the
+// trailing toe lifted before its planned liftoff while the controller still held it as a contact,
+// and the walk fell at its last landing (1.4 and 1.5 m/s).
+constexpr double kClosingToeOffShare = 0.5;
 
 // Pitch θ0 + (θ1 − θ0)·s(u) + ω0·T·launch(u), u = elapsed/T, and its rates into slot `foot` of
 // `out`: s is the min-jerk blend, or the push-off ramp (`push_off`) that ends still turning at
@@ -47,7 +61,10 @@ Eigen::Vector3d soleCentreFromEdge(const Eigen::Vector3d& p_W_edge, double theta
 
 }  // namespace
 
-double GaitPlan::liftoffPitch(int k) const noexcept { return k == 1 ? 0.0 : -params_.toe_off_pitch; }
+double GaitPlan::liftoffPitch(int k) const noexcept {
+  if (k == 1) return 0.0;
+  return -params_.toe_off_pitch * (k == params_.steps ? kClosingToeOffShare : 1.0);
+}
 
 double GaitPlan::touchdownPitch(int k) const noexcept { return k == params_.steps ? 0.0 : params_.heel_strike_pitch; }
 
@@ -79,26 +96,29 @@ void GaitPlan::rollingFeetAt(const Phase& phase, GaitSample& out) const noexcept
         pitchRamp(p.heel_strike_pitch, 0.0, phase.tau * ds_time_, p.heel_contact * ds_time_, stance, out);
       }
       out.contacts.foot[swing] = FootPhase::Toe;
-      pitchRamp(0.0, -p.toe_off_pitch, (1.0 - p.heel_rise) * ss_time_ + phase.tau * ds_time_, toe_ramp_s, swing, out,
+      pitchRamp(0.0, liftoffPitch(k), (1.0 - p.heel_rise) * ss_time_ + phase.tau * ds_time_, toe_ramp_s, swing, out,
                 true);
     }
     if (phase.single) {
       out.contacts.foot[swing] = FootPhase::None;
       if (k < p.steps && phase.tau >= p.heel_rise) {
         out.contacts.foot[stance] = FootPhase::Toe;
-        pitchRamp(0.0, -p.toe_off_pitch, (phase.tau - p.heel_rise) * ss_time_, toe_ramp_s, stance, out, true);
+        pitchRamp(0.0, liftoffPitch(k + 1), (phase.tau - p.heel_rise) * ss_time_, toe_ramp_s, stance, out, true);
       }
       // Swing: the sole centre from its toe-off pose to its heel-strike pose, lifted by the bump;
-      // the pitch from liftoff to touchdown over the first kSwingPitchDone of the swing.
+      // the pitch from liftoff to touchdown over the first kSwingPitchDone of the swing, the height
+      // change over the first kSwingDropDone (the closing step: 0.85 and with the advance).
       // A sole that pushed off on its toe leaves still turning about it (the push-off ramp's end
       // rate), its centre moving with the turn; the first step's flat sole leaves from rest.
       const double theta_lo = liftoffPitch(k), theta_td = touchdownPitch(k);
-      const double rate_lo = k == 1 ? 0.0 : -2.0 * p.toe_off_pitch / toe_ramp_s;
+      const double rate_lo = 2.0 * theta_lo / toe_ramp_s;
       const Eigen::Vector3d v_W_lo = half_L * rate_lo * Eigen::Vector3d(std::sin(theta_lo), 0.0, -std::cos(theta_lo));
       const Eigen::Vector3d p_start = soleCentreFromEdge(p_W_liftoff_[i] + x_half, theta_lo, half_L, -1.0);
       const Eigen::Vector3d p_end = soleCentreFromEdge(step.p_W_sole - x_half, theta_td, half_L, 1.0);
-      swingSole(p_start, p_end, v_W_lo, phase.tau, out);
-      pitchRamp(theta_lo, theta_td, phase.tau * ss_time_, kSwingPitchDone * ss_time_, swing, out, false, rate_lo);
+      const bool closing = k == p.steps;
+      swingSole(p_start, p_end, v_W_lo, phase.tau, out, closing ? 1.0 : kSwingDropDone);
+      pitchRamp(theta_lo, theta_td, phase.tau * ss_time_, (closing ? kClosingSwingPitchDone : kSwingPitchDone) * ss_time_,
+                swing, out, false, rate_lo);
       p_W_sole[swing] = out.p_W_swing;
     }
   }

@@ -221,7 +221,8 @@ void GaitPlan::flatFeetAt(const Phase& phase, GaitSample& out) const noexcept {
 }
 
 void GaitPlan::swingSole(const Eigen::Vector3d& p_W_start, const Eigen::Vector3d& p_W_end,
-                         const Eigen::Vector3d& v_W_start, double tau, GaitSample& out) const noexcept {
+                         const Eigen::Vector3d& v_W_start, double tau, GaitSample& out,
+                         double drop_done) const noexcept {
   const Eigen::Vector3d delta_W = p_W_end - p_W_start;
   const double ss = ss_time_;
   const Eigen::Vector3d dtau_W_start = v_W_start * ss;  // the start velocity per unit tau
@@ -230,10 +231,16 @@ void GaitPlan::swingSole(const Eigen::Vector3d& p_W_start, const Eigen::Vector3d
   const Profile g = launch(tau);
   const double h = params_.swing_height;
   out.p_W_swing = p_W_start + s.value * delta_W;
-  out.p_W_swing.z() += h * b.value;
   out.v_W_swing = delta_W * (s.d_dtau / ss);
-  out.v_W_swing.z() += h * b.d_dtau / ss;
   out.a_W_swing = delta_W * (s.d2_dtau2 / (ss * ss));
+  if (drop_done < 1.0) {
+    const Profile d = minJerk(tau / drop_done);
+    out.p_W_swing.z() = p_W_start.z() + d.value * delta_W.z();
+    out.v_W_swing.z() = delta_W.z() * d.d_dtau / drop_done / ss;
+    out.a_W_swing.z() = delta_W.z() * d.d2_dtau2 / (drop_done * drop_done) / (ss * ss);
+  }
+  out.p_W_swing.z() += h * b.value;
+  out.v_W_swing.z() += h * b.d_dtau / ss;
   out.a_W_swing.z() += h * b.d2_dtau2 / (ss * ss);
   if (v_W_start.isZero()) return;  // flat feet leave from rest (bit for bit as without the launch)
   out.p_W_swing += g.value * dtau_W_start;

@@ -210,9 +210,11 @@ class GaitPlan {
   Eigen::Vector2d rollingZmpReference(const Phase& phase) const noexcept;
   // The swing sole's reference at swing phase tau (0..1) from p_W_start to p_W_end: min-jerk advance
   // lifted by the swing bump, leaving with velocity v_W_start (W, m/s) and arriving at rest, into
-  // out.p/v/a_W_swing.
+  // out.p/v/a_W_swing. drop_done < 1: the height change from start to end is a min-jerk blend over
+  // the first drop_done of the swing instead of following the advance (the bump is unchanged).
   void swingSole(const Eigen::Vector3d& p_W_start, const Eigen::Vector3d& p_W_end,
-                 const Eigen::Vector3d& v_W_start, double tau, GaitSample& out) const noexcept;
+                 const Eigen::Vector3d& v_W_start, double tau, GaitSample& out,
+                 double drop_done = 1.0) const noexcept;
   // Pitch of the swing sole at the liftoff and touchdown of step k (1-based), toe up +, rad.
   double liftoffPitch(int k) const noexcept;
   double touchdownPitch(int k) const noexcept;

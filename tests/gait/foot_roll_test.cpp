@@ -56,7 +56,9 @@ TEST(FootRoll, EveryStanceGoesHeelFlatToeWithTheSolePitchedAtContactAndToeOff) {
     }
     EXPECT_EQ(sequence, (std::vector<FootPhase>{FootPhase::Heel, FootPhase::Flat, FootPhase::Toe})) << "step " << k;
     EXPECT_NEAR(at(plan, land.t_touchdown + 1e-6).pitch[foot], p.heel_strike_pitch, 1e-6);
-    EXPECT_NEAR(at(plan, lift.t_liftoff - 1e-6).pitch[foot], -p.toe_off_pitch, 1e-5);  // still turning
+    // The closing step leaves at half the toe-off pitch (foot_roll.cpp, kClosingToeOffShare).
+    const double toe_off = k + 2 == p.steps ? 0.5 * p.toe_off_pitch : p.toe_off_pitch;
+    EXPECT_NEAR(at(plan, lift.t_liftoff - 1e-6).pitch[foot], -toe_off, 1e-5) << "step " << k;  // still turning
     EXPECT_EQ(at(plan, lift.t_liftoff + 1e-3).contacts.foot[foot], FootPhase::None);
   }
 }
