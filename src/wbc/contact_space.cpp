@@ -75,6 +75,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   // C and W have at most c rows / columns (fast path: exactly d = c − 6).
   const int d_max = fast_ ? d_ : c_;
   Cn_.resize(d_max, k_);
+  CnT_.resize(k_, d_max);
   Wn_.resize(k_, d_max);
   Zint_.resize(c_, d_max);
   Zint_.setZero();
@@ -238,17 +239,20 @@ bool ContactSpace::computeH() {
 
 bool ContactSpace::orthonormalizeConstraints() {
   // C and W = L⁻¹Cᵀ, orthonormalized by their d×d Gram factors:
-  // Cn = L_C⁻¹ C with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ.
+  // Cnᵀ = Cᵀ L_C⁻ᵀ with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ. (Cnᵀ as a k×d
+  // right-hand solve: the left-hand one on the d×k C costs three times as many instructions.)
   const double tol = conditionTolerance();
-  auto Cn = Cn_.topRows(d_);
+  const auto C = Cn_.topRows(d_);
+  auto CnT = CnT_.leftCols(d_);
   auto Wn = Wn_.leftCols(d_);
-  Wn = Cn.transpose();
+  Wn = C.transpose();
   llt_H_.matrixL().solveInPlace(Wn);
   MatrixCC M(d_, d_);
-  M.noalias() = Cn * Cn.transpose();
+  M.noalias() = C * C.transpose();
   const Eigen::LLT<MatrixCC> llt_C(M);
   if (!wellConditioned(llt_C, tol)) return false;
-  llt_C.matrixL().solveInPlace(Cn);
+  CnT = C.transpose();
+  llt_C.matrixU().solveInPlace<Eigen::OnTheRight>(CnT);
   M.noalias() = Wn.transpose() * Wn;
   const Eigen::LLT<MatrixCC> llt_W(M);
   if (!wellConditioned(llt_W, tol)) return false;
@@ -306,20 +310,32 @@ void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<
 
 void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {
   if (d_ == 0) return;
-  const auto Cn = Cn_.topRows(d_);
+  const auto CnT = CnT_.leftCols(d_);
   for (Eigen::Index j = 0; j < x.cols(); ++j) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = Cn * x.col(j);
-    x.col(j).noalias() -= Cn.transpose() * t;
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = CnT.transpose() * x.col(j);
+    x.col(j).noalias() -= CnT * t;
   }
 }
 
 void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
+  for (Eigen::Index j = 0; j < X.cols(); ++j) applyPiVector(X.col(j));
+}
+
+void ContactSpace::applyPiVector(Eigen::Ref<Eigen::VectorXd> x) const {
   if (d_ == 0) return;
   const auto Wn = Wn_.leftCols(d_);
-  for (Eigen::Index j = 0; j < X.cols(); ++j) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = Wn.transpose() * X.col(j);
-    X.col(j).noalias() -= Wn * t;
-  }
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = Wn.transpose() * x;
+  x.noalias() -= Wn * t;
+}
+
+void ContactSpace::applyPhiRootVector(Eigen::Ref<Eigen::VectorXd> x) const {
+  llt_H_.matrixL().solveInPlace(x);
+  applyPiVector(x);
+}
+
+void ContactSpace::applyPhiRootTVector(Eigen::Ref<Eigen::VectorXd> x) const {
+  applyPiVector(x);
+  llt_H_.matrixU().solveInPlace(x);
 }
 
 void ContactSpace::applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const {

@@ -130,6 +130,10 @@ class ContactSpace {
   void applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const;
   // X ← Rᵀ X = L⁻ᵀ Π X; after applyPhiRoot, X holds Φ times the original X.
   void applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const;
+  // The same two for one vector x (k), with Eigen's vector triangular solves (a one-column
+  // matrix would take the blocked matrix solve, several times dearer).
+  void applyPhiRootVector(Eigen::Ref<Eigen::VectorXd> x) const;
+  void applyPhiRootTVector(Eigen::Ref<Eigen::VectorXd> x) const;
   // Y ← Y Rᵀ = Y L⁻ᵀ Π (rows×k): applyPhiRoot on Yᵀ, transposed, so Y Φ Yᵀ = (Y Rᵀ)(Y Rᵀ)ᵀ.
   // `scratch` is rows×(at least rows()) workspace.
   void applyPhiRootRight(Eigen::Ref<Eigen::MatrixXd> Y, Eigen::Ref<Eigen::MatrixXd> scratch) const;
@@ -145,10 +149,11 @@ class ContactSpace {
   bool computeGeneralBase();
   // H = Tᵀ A T from B₀ on the leg columns and, in the general path, Ẽ. False if H is near-singular.
   bool computeH();
-  // Cn, Wn from C (d×k, in Cn_): orthonormalized rows of C and columns of W = L⁻¹Cᵀ.
+  // Cnᵀ, Wn from C (d×k, in Cn_): orthonormalized rows of C (as columns) and columns of W = L⁻¹Cᵀ.
   bool orthonormalizeConstraints();
-  // X ← Π X (k×cols).
+  // X ← Π X (k×cols), x ← Π x (k).
   void applyPi(Eigen::Ref<Eigen::MatrixXd> X) const;
+  void applyPiVector(Eigen::Ref<Eigen::VectorXd> x) const;
 
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   // Matrices of at most 12 rows and 6 or 12 columns, or at most 6×6, kept off the heap.
@@ -168,10 +173,11 @@ class ContactSpace {
   // Actuated indices of the columns B₀ may fill, s: the first foot's leg joints (fast path), or the
   // legs of every contact (general path), each leg from its foot up.
   std::vector<int> leg_;
-  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); Cn (d×k) and Wn (k×d) with
-  // orthonormal rows / columns spanning those of C and W, so P = I − CnᵀCn and Π = I − Wn Wnᵀ.
+  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); C (d×k, in Cn_), and Cnᵀ (k×d)
+  // and Wn (k×d) with orthonormal columns spanning those of Cᵀ and W, so P = I − Cnᵀ Cn and
+  // Π = I − Wn Wnᵀ.
   // Scratch: J_c,act on the leg columns (c×s), A_bb B₀ (6×s), A_ab B₀ (k×s), B₀ᵀA_bbB₀ (s×s).
-  Eigen::MatrixXd B_, H_, Cn_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
+  Eigen::MatrixXd B_, H_, Cn_, CnT_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
   // General path, base directions the contacts leave free (f of them): Ẽ (k×f, stored k×6) and
   // Ñ (6×f), and scratch for J_base Ñ in reduce() (n×6, taken in blocks of n rows).
   Eigen::MatrixXd Et_;

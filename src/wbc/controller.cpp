@@ -94,7 +94,7 @@ struct ModeWorkspace {
   // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (J T Rᵀ) (R x); x, out, tmp_k distinct.
   void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
     tmp_k = x;
-    cs.applyPhiRoot(tmp_k);
+    cs.applyPhiRootVector(tmp_k);
     tmp_m.noalias() = JTRt * tmp_k;
     ldlt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
@@ -108,7 +108,7 @@ struct ModeWorkspace {
     tmp_m.noalias() = JT * out;
     ldlt_task.solveInPlace(tmp_m);
     tmp_k.noalias() = JTRt.transpose() * tmp_m;
-    cs.applyPhiRootT(tmp_k);
+    cs.applyPhiRootTVector(tmp_k);
     out = x - tmp_k;
   }
 };
@@ -207,8 +207,8 @@ void WholeBodyController::predictAcceleration(const ContactSet& c, const Eigen::
   // q̈ = q̈₀ + A⁻¹N_cᵀSᵀτ = q̈₀ + T Φ τ.
   ModeWorkspace& w = mode(c);
   w.tmp_k = tau;
-  w.cs.applyPhiRoot(w.tmp_k);
-  w.cs.applyPhiRootT(w.tmp_k);
+  w.cs.applyPhiRootVector(w.tmp_k);
+  w.cs.applyPhiRootTVector(w.tmp_k);
   qdd.resize(n_);
   w.cs.lift(w.tmp_k, qdd);
   qdd += w.cs.qddDrift();

@@ -82,6 +82,18 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
     const Eigen::MatrixXd YPhiYt = Y * Phi * Y.transpose();
     EXPECT_LT((YRt * YRt.transpose() - YPhiYt).norm(), 1e-9 * YPhiYt.norm());
   }
+  // The vector forms of R and Rᵀ (the tick's N*ᵀ, N* and predicted q̈) equal the matrix ones.
+  {
+    std::srand(6);
+    Eigen::VectorXd x = Eigen::VectorXd::Random(k), y = Eigen::VectorXd::Random(k);
+    Eigen::MatrixXd X = x, Y = y;
+    cs.applyPhiRoot(X);
+    cs.applyPhiRootVector(x);
+    EXPECT_LT((X.col(0) - x).norm(), 1e-12 * x.norm());
+    cs.applyPhiRootT(Y);
+    cs.applyPhiRootTVector(y);
+    EXPECT_LT((Y.col(0) - y).norm(), 1e-12 * y.norm());
+  }
   EXPECT_LT((phi_pinv - PhiPinv).norm(), 1e-9 * PhiPinv.norm());
   EXPECT_LT((ubar - Ubar).norm(), 1e-9 * Ubar.norm());
   EXPECT_LT((t_phi - AinvNcT.rightCols(k)).norm(), 1e-9 * AinvNcT.norm());
