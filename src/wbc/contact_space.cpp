@@ -23,6 +23,14 @@ void appendLegColumns(const mjModel* m, int site, std::vector<int>& cols) {
   }
 }
 
+// x ← (I − M Mᵀ) x for M (k×d, d ≤ kMaxContactRows) with orthonormal columns: P x with M = Cnᵀ,
+// Π x with M = Wn.
+template <typename Basis>
+void removeSpan(const Basis& M, Eigen::Ref<Eigen::VectorXd> x) {
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = M.transpose() * x;
+  x.noalias() -= M * t;
+}
+
 }  // namespace
 
 ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> contacts)
@@ -74,7 +82,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   BtAbbB_.resize(s, s);
   // C and W have at most c rows / columns (fast path: exactly d = c − 6).
   const int d_max = fast_ ? d_ : c_;
-  Cn_.resize(d_max, k_);
+  C_.resize(d_max, k_);
   CnT_.resize(k_, d_max);
   Wn_.resize(k_, d_max);
   Zint_.resize(c_, d_max);
@@ -138,7 +146,7 @@ bool ContactSpace::computeFastBase() {
   }
   Zint_.block(6, 0, d_, d_).setIdentity();
   // C = J_c2 T.
-  reduce(Jc_.bottomRows(d_), Cn_);
+  reduce(Jc_.bottomRows(d_), C_);
   return true;
 }
 
@@ -212,7 +220,7 @@ bool ContactSpace::computeGeneralBase() {
   if (d_ == 0) return true;
   // C = U⊥ᵀ J_c,act; Z = U⊥.
   const auto U = left.rightCols(d_);
-  Cn_.topRows(d_).noalias() = U.transpose() * Jc_.rightCols(k_);
+  C_.topRows(d_).noalias() = U.transpose() * Jc_.rightCols(k_);
   Zint_.leftCols(d_) = U;
   return true;
 }
@@ -242,7 +250,7 @@ bool ContactSpace::orthonormalizeConstraints() {
   // Cnᵀ = Cᵀ L_C⁻ᵀ with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ. (Cnᵀ as a k×d
   // right-hand solve: the left-hand one on the d×k C costs three times as many instructions.)
   const double tol = conditionTolerance();
-  const auto C = Cn_.topRows(d_);
+  const auto C = C_.topRows(d_);
   auto CnT = CnT_.leftCols(d_);
   auto Wn = Wn_.leftCols(d_);
   Wn = C.transpose();
@@ -310,11 +318,7 @@ void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<
 
 void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {
   if (d_ == 0) return;
-  const auto CnT = CnT_.leftCols(d_);
-  for (Eigen::Index j = 0; j < x.cols(); ++j) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = CnT.transpose() * x.col(j);
-    x.col(j).noalias() -= CnT * t;
-  }
+  for (Eigen::Index j = 0; j < x.cols(); ++j) removeSpan(CnT_.leftCols(d_), x.col(j));
 }
 
 void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
@@ -323,9 +327,7 @@ void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
 
 void ContactSpace::applyPiVector(Eigen::Ref<Eigen::VectorXd> x) const {
   if (d_ == 0) return;
-  const auto Wn = Wn_.leftCols(d_);
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = Wn.transpose() * x;
-  x.noalias() -= Wn * t;
+  removeSpan(Wn_.leftCols(d_), x);
 }
 
 void ContactSpace::applyPhiRootVector(Eigen::Ref<Eigen::VectorXd> x) const {

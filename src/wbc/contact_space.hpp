@@ -149,7 +149,7 @@ class ContactSpace {
   bool computeGeneralBase();
   // H = Tᵀ A T from B₀ on the leg columns and, in the general path, Ẽ. False if H is near-singular.
   bool computeH();
-  // Cnᵀ, Wn from C (d×k, in Cn_): orthonormalized rows of C (as columns) and columns of W = L⁻¹Cᵀ.
+  // Cnᵀ, Wn from C (d×k, in C_): orthonormalized rows of C (as columns) and columns of W = L⁻¹Cᵀ.
   bool orthonormalizeConstraints();
   // X ← Π X (k×cols), x ← Π x (k).
   void applyPi(Eigen::Ref<Eigen::MatrixXd> X) const;
@@ -173,11 +173,11 @@ class ContactSpace {
   // Actuated indices of the columns B₀ may fill, s: the first foot's leg joints (fast path), or the
   // legs of every contact (general path), each leg from its foot up.
   std::vector<int> leg_;
-  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); C (d×k, in Cn_), and Cnᵀ (k×d)
+  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); C (d×k), and Cnᵀ (k×d)
   // and Wn (k×d) with orthonormal columns spanning those of Cᵀ and W, so P = I − Cnᵀ Cn and
   // Π = I − Wn Wnᵀ.
   // Scratch: J_c,act on the leg columns (c×s), A_bb B₀ (6×s), A_ab B₀ (k×s), B₀ᵀA_bbB₀ (s×s).
-  Eigen::MatrixXd B_, H_, Cn_, CnT_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
+  Eigen::MatrixXd B_, H_, C_, CnT_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
   // General path, base directions the contacts leave free (f of them): Ẽ (k×f, stored k×6) and
   // Ñ (6×f), and scratch for J_base Ñ in reduce() (n×6, taken in blocks of n rows).
   Eigen::MatrixXd Et_;
