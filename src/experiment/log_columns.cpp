@@ -171,19 +171,18 @@ void writeLogHeader(std::FILE* f) {
   std::fputc('\n', f);
 }
 
-void writeLogRow(std::FILE* f, const TickRecord& r) {
-  for (size_t i = 0; i < kColumns.size(); ++i) {
-    const LogColumn& c = kColumns[i];
-    if (i) std::fputc(',', f);
+void writeLogRow(std::FILE* f, const TickRecord& r, CsvRow& row) {
+  row.clear();
+  for (const LogColumn& c : kColumns) {
     if (c.text) {
-      std::fputs(c.text(r), f);
+      row.text(c.text(r));
     } else if (c.decimals == 0) {
-      std::fprintf(f, "%d", static_cast<int>(c.value(r)));
+      row.integer(static_cast<int>(c.value(r)));
     } else {
-      std::fprintf(f, "%.*f", c.decimals, c.value(r));
+      row.number(c.value(r), c.decimals);
     }
   }
-  std::fputc('\n', f);
+  row.write(f);
 }
 
 std::string logColumnsMarkdown() {

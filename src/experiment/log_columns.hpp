@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include "experiment/csv_row.hpp"
 #include "experiment/walk_session.hpp"
 
 namespace armswing::experiment {
@@ -32,8 +33,8 @@ std::span<const LogColumn> logColumns();
 // Writes the header line of timeseries.csv.
 void writeLogHeader(std::FILE* f);
 
-// Writes one row of timeseries.csv for a tick.
-void writeLogRow(std::FILE* f, const TickRecord& r);
+// Writes one row of timeseries.csv for a tick, built in `row` (its buffer is reused).
+void writeLogRow(std::FILE* f, const TickRecord& r, CsvRow& row);
 
 // The columns as a Markdown table (name | unit | meaning), one line per column.
 std::string logColumnsMarkdown();

@@ -155,6 +155,8 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
   TickTally tally(m->nu);
   ProgressBar bar(session.endTime());
   long ticks = 0;
+  // The rows' text, built in one buffer and written with one call each.
+  CsvRow row;
   SessionStatus st = SessionStatus::Running;
   while (st == SessionStatus::Running) {
     if (interruptRequested()) {
@@ -169,14 +171,16 @@ void walk(WalkSession& session, const fs::path& staging, const std::string& out_
     cycles.add(r);
     events.add(r.time, r.step_index, {r.wrench_meas[0].f_W.z(), r.wrench_meas[1].f_W.z()});
     if (ticks % log_every == 0) {
-      writeLogRow(csv, r);
+      writeLogRow(csv, r, row);
       const mjtNum* q = session.robot().data()->qpos;
-      std::fprintf(qcsv, "%.4f", r.time);
-      for (int i = 0; i < m->nq; ++i) std::fprintf(qcsv, ",%.7f", q[i]);
-      std::fputs("\n", qcsv);
-      std::fprintf(tcsv, "%.4f", r.time);
-      for (int i = 0; i < r.control->tau.size(); ++i) std::fprintf(tcsv, ",%.3f", r.control->tau[i]);
-      std::fputs("\n", tcsv);
+      row.clear();
+      row.number(r.time, 4);
+      for (int i = 0; i < m->nq; ++i) row.number(q[i], 7);
+      row.write(qcsv);
+      row.clear();
+      row.number(r.time, 4);
+      for (int i = 0; i < r.control->tau.size(); ++i) row.number(r.control->tau[i], 3);
+      row.write(tcsv);
     }
     ++ticks;
     if (progress) bar.show(r.time);
