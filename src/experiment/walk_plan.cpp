@@ -13,9 +13,13 @@ namespace armswing::experiment {
 
 namespace {
 
-// Dry-run passes that refine the planned ZMP: flat feet take all of them (four with the coarse dry
-// run: its fourth pass brings the dynamic preset's CoP error below that of three passes tick by tick).
-constexpr int kZmpCorrectionIterations = 4;
+// Dry-run passes that refine the planned ZMP for flat feet: each moves the cart-table ZMP itself
+// (shiftCartTableZmp), so two bring both presets' CoP errors below those of four fixed-point passes.
+constexpr int kZmpCorrectionIterations = 2;
+// Iterations on the plan alone (no dry run) that solve for the offsets moving the cart-table ZMP.
+// More would chase the one-sample CoP jump at each lift-off further (larger offsets there), and the
+// coarse dry run would then part from the tick-by-tick one by more than 3 mm at that jump.
+constexpr int kCartTableIterations = 4;
 // Rolling feet take more passes: each correction is bounded, so they converge more slowly, and a
 // plan that only just fits the support polygon still falls at 1.2 m/s.
 constexpr int kRollingZmpCorrectionIterations = 8;
@@ -165,6 +169,21 @@ int coarseStride(double plan_dt_s, double timestep_s) {
 
 }  // namespace
 
+void shiftCartTableZmp(gait::GaitParams& gp, const gait::GaitPlan& plan, const std::vector<Eigen::Vector2d>& error) {
+  const double z_over_g_s2 = gp.com_height / gp.gravity_mps2;
+  const auto cartTableZmp = [&](const gait::GaitPlan& p, std::size_t k, gait::GaitSample& s) {
+    p.sample(static_cast<double>(k) * gp.plan_dt, s);
+    return Eigen::Vector2d(s.p_W_com - z_over_g_s2 * s.a_W_com);
+  };
+  gait::GaitSample s;
+  std::vector<Eigen::Vector2d> target(error.size());
+  for (std::size_t k = 0; k < error.size(); ++k) target[k] = cartTableZmp(plan, k, s) - error[k];
+  for (int it = 0; it < kCartTableIterations; ++it) {
+    const gait::GaitPlan trial(gp);
+    for (std::size_t k = 1; k < error.size(); ++k) gp.zmp_offset[k] += target[k] - cartTableZmp(trial, k, s);
+  }
+}
+
 std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qpos0, const DryRunRig& rig,
                                     PlanCheck& check, DryRunStep stepping) {
   const mjModel* m = rig.m;
@@ -312,12 +331,14 @@ CorrectedPlan correctPlan(std::unique_ptr<gait::GaitPlan> first, const mjtNum* q
     // Nothing to correct by once the dry run stopped or its CoP error is not finite.
     if (iter == passes || !std::isfinite(check.cop_error_max_m)) break;
     gp.zmp_offset.resize(error.size(), Eigen::Vector2d::Zero());
-    for (size_t k = 0; k < error.size(); ++k) {
+    if (!gp.foot_roll) {
+      shiftCartTableZmp(gp, *out.plan, error);
+    } else {
       // Rolling feet: a landing's impact spikes the predicted CoP for an instant; it is no error
-      // the plan can correct, so each correction is bounded.
-      const Eigen::Vector2d e = gp.foot_roll ? error[k].cwiseMax(-kMaxRollingCorrection_m).cwiseMin(kMaxRollingCorrection_m)
-                                             : error[k];
-      gp.zmp_offset[k] -= e;
+      // the plan can correct, so each correction is bounded (and moves the preview's input, not
+      // the cart-table ZMP, which would chase those spikes).
+      for (size_t k = 0; k < error.size(); ++k)
+        gp.zmp_offset[k] -= error[k].cwiseMax(-kMaxRollingCorrection_m).cwiseMin(kMaxRollingCorrection_m);
     }
     out.plan = std::make_unique<gait::GaitPlan>(gp);
   }

@@ -102,8 +102,18 @@ enum class DryRunStep { Tick, Coarse };
 std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qpos0, const DryRunRig& rig,
                                     PlanCheck& check, DryRunStep stepping);
 
+// Defect correction of the planned ZMP (flat feet): a dry run of `plan` (whose parameters `gp` are)
+// found its CoP off the reference by `error` (W, m, one per plan sample), so the cart-table ZMP
+// p − (z_c/g) p̈ of the plan's COM should move by −error. The preview does not pass an offset
+// through unchanged (it smooths what a jerk-limited COM cannot follow), so gp.zmp_offset (resized
+// to error's length by the caller) is solved for on the plan alone: a few Richardson iterations
+// offset += target − cart-table ZMP, each one GaitPlan built, none a dry run. Sample 0's cart-table
+// ZMP is the initial state's, which no offset moves, so its offset is left as it is.
+void shiftCartTableZmp(gait::GaitParams& gp, const gait::GaitPlan& plan, const std::vector<Eigen::Vector2d>& error);
+
 // Multibody ZMP correction: dry-runs (coarse) the controller along `first` from `qpos0` at rest, and
-// moves the planned cart-table ZMP by the CoP error it predicts, until the whole-body CoP
+// moves the planned cart-table ZMP by the CoP error it predicts (flat feet: shiftCartTableZmp;
+// rolling feet: the preview's input, by at most 5 cm per pass and axis), until the whole-body CoP
 // follows ZMP_ref. Every corrected plan is dry-run again; one that makes the error larger is not
 // kept. Returns the best plan and its dry run (tick by tick when the coarse one finds the plan
 // infeasible). Leaves `rig.robot` at a dry run's last state.

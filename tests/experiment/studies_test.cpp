@@ -171,7 +171,7 @@ TEST(Studies, SweepPointIsByteIdenticalToTheWalkAlone) {
 
 TEST(Studies, SweepMarksAFallAndStillSucceeds) {
   const fs::path out = tempDir("fallsweep");
-  ASSERT_EQ(armswing("sweep --config " + preset("dynamic") + " --set gait.steps=6 --vary ground.friction=0.05,1 --out " +
+  ASSERT_EQ(armswing("sweep --config " + preset("dynamic") + " --set gait.steps=6 --vary ground.friction=0.06,1 --out " +
                      out.string()),
             0);
   std::ifstream f(out / "study.json");

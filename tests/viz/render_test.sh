@@ -56,7 +56,7 @@ for bad in "--at 99" "--step 40" "--camera sky"; do
   [[ ! -e "$tmp/bad.png" ]] || fail "$bad: wrote an image"
 done
 # A fallen run: its snapshots and video say so (on the console here; on every picture as a banner).
-"$armswing" walk --config "$source_dir/configs/dynamic.yaml" --set gait.steps=6 --set ground.friction=0.05 \
+"$armswing" walk --config "$source_dir/configs/dynamic.yaml" --set gait.steps=6 --set ground.friction=0.06 \
   --out "$tmp/fell" >/dev/null || true
 out=$(xrender snapshots "$tmp/fell" --out "$tmp/fell.png")
 grep -q "the run did not finish: FELL at t = " <<<"$out" || fail "fallen run without its banner: $out"
