@@ -88,21 +88,22 @@ std::vector<Eigen::Vector3d> ZmpPreview::run(double x0_m, const std::vector<doub
   std::vector<Eigen::Vector3d> states;
   if (n_samples <= 0) return states;
   states.reserve(static_cast<std::size_t>(n_samples));
-  // Work relative to the start so that "at rest at x0" is the controller's zero state.
-  const auto ref = [&](long k) {
-    if (zmp_ref_m.empty()) return 0.0;
-    const auto last = static_cast<long>(zmp_ref_m.size()) - 1;
-    return zmp_ref_m[static_cast<std::size_t>(std::min(k, last))] - x0_m;
-  };
+  // Work relative to the start so that "at rest at x0" is the controller's zero state. The
+  // reference every sample and its preview reach, once: past its end it holds its last value.
+  const std::size_t horizon = g_d_.size();
+  std::vector<double> ref(static_cast<std::size_t>(n_samples) + horizon + 1, 0.0);
+  if (!zmp_ref_m.empty()) {
+    for (std::size_t k = 0; k < ref.size(); ++k) ref[k] = zmp_ref_m[std::min(k, zmp_ref_m.size() - 1)] - x0_m;
+  }
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   double error_sum = 0.0;
   for (long k = 0; k < n_samples; ++k) {
     states.push_back(x + Eigen::Vector3d(x0_m, 0.0, 0.0));
-    error_sum += (c_ * x)(0) - ref(k);
+    error_sum += (c_ * x)(0) - ref[static_cast<std::size_t>(k)];
+    // The preview sum in the order j = 0, 1, …, as before (the same rounding).
+    const double* ahead = ref.data() + k + 1;
     double preview = 0.0;
-    for (std::size_t j = 0; j < g_d_.size(); ++j) {
-      preview += g_d_[j] * ref(k + static_cast<long>(j) + 1);
-    }
+    for (std::size_t j = 0; j < horizon; ++j) preview += g_d_[j] * ahead[j];
     const double jerk = -g_i_ * error_sum - (g_x_ * x)(0) - preview;
     x = (a_ * x + b_ * jerk).eval();
   }
