@@ -34,6 +34,7 @@ RobotView::RobotView(const mjModel* m)
   }
   A_.setZero();  // finishUpdate writes only qM's sparsity pattern
   for (int b = 0; b < m->nbody; ++b) total_mass_ += m->body_mass[b];
+  for (int b = 0; b < m->nbody; ++b) subtree_share_.push_back(m->body_subtreemass[b] / m->body_subtreemass[0]);
   // qLD's row i holds L(i, i) at dof_Madr[i], then L(i, j) for its ancestors j, nearest first.
   anc_first_.push_back(0);
   for (int i = 0; i < m_->nv; ++i) {
@@ -155,6 +156,19 @@ void RobotView::solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const
   }
 }
 
+void RobotView::solveAHalfTransposed(Eigen::Ref<Eigen::VectorXd> x) const {
+  const int nv = m_->nv;
+  const mjtNum* qLD = d_->qLD;
+  const mjtNum* sqrt_inv = d_->qLDiagSqrtInv;
+  for (int i = 0; i < nv; ++i) x[i] *= sqrt_inv[i];
+  // x ← L⁻¹ x: from the root to the leaves, each entry takes its ancestors' (final) values.
+  for (int i = 1; i < nv; ++i) {
+    mjtNum sum = 0.0;
+    for (int r = anc_first_[i]; r < anc_first_[i + 1]; ++r) sum += qLD[anc_adr_[r]] * x[anc_dof_[r]];
+    x[i] -= sum;
+  }
+}
+
 void RobotView::siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const {
   if (site_id != jac_site_) mj_jacSite(m_, d_, jacp_.data(), jacr_.data(), site_id);
   jac_site_ = site_id;
@@ -181,12 +195,19 @@ void RobotView::comJacobian(Eigen::Ref<Eigen::MatrixXd> J_W_com) const {
     J_W_com = com_jac_;
     return;
   }
+  const mjtNum* com = d_->subtree_com;
   for (int j = 0; j < m_->nv; ++j) {
     const int b = m_->dof_bodyid[j];
-    const Eigen::Map<const Eigen::Vector3d> w(d_->cdof + 6 * j), v(d_->cdof + 6 * j + 3);
-    const Eigen::Map<const Eigen::Vector3d> c(d_->subtree_com + 3 * b);
-    const Eigen::Map<const Eigen::Vector3d> o(d_->subtree_com + 3 * m_->body_rootid[b]);
-    com_jac_.col(j) = (m_->body_subtreemass[b] / m_->body_subtreemass[0]) * (v + w.cross(c - o));
+    const mjtNum* w = d_->cdof + 6 * j;
+    const mjtNum* v = w + 3;
+    const mjtNum* c = com + 3 * b;
+    const mjtNum* o = com + 3 * m_->body_rootid[b];
+    const double r0 = c[0] - o[0], r1 = c[1] - o[1], r2 = c[2] - o[2];
+    const double share = subtree_share_[b];
+    double* col = com_jac_.data() + 3 * j;
+    col[0] = share * (v[0] + (w[1] * r2 - w[2] * r1));
+    col[1] = share * (v[1] + (w[2] * r0 - w[0] * r2));
+    col[2] = share * (v[2] + (w[0] * r1 - w[1] * r0));
   }
   com_jac_valid_ = true;
   J_W_com = com_jac_;

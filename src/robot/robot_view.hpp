@@ -65,6 +65,9 @@ class RobotView {
   // mj_solveM2's arithmetic in its order, column by column, skipping zero entries (a contact
   // Jacobian's column is zero off its leg and the base), so the result is the same bit for bit.
   void solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
+  // The transposed half, in place: x ← L⁻¹ D^(-1/2) x (n), so that A⁻¹ y is this applied to
+  // solveAHalf's D^(-1/2) L⁻ᵀ y (mj_solveM's second half, in its order). Allocation-free.
+  void solveAHalfTransposed(Eigen::Ref<Eigen::VectorXd> x) const;
 
   // Linear (rows 0-2) and angular (rows 3-5) Jacobian of a site, W, 6×n.
   void siteJacobian(int site_id, Eigen::Ref<Eigen::MatrixXd> J_W_site) const;
@@ -121,6 +124,8 @@ class RobotView {
   mutable int bias_objtype_ = -1, bias_objid_ = -1;
   mutable Eigen::Matrix<double, 6, 1> bias_acc_;
   double total_mass_ = 0.0;
+  // Each body's subtree mass over the whole body's, for the COM Jacobian.
+  std::vector<double> subtree_share_;
 };
 
 }  // namespace armswing::robot

@@ -1,5 +1,6 @@
 #include "wbc/contact_space.hpp"
 
+#include <array>
 #include <stdexcept>
 
 namespace armswing::wbc {
@@ -23,8 +24,7 @@ void appendLegColumns(const mjModel* m, int site, std::vector<int>& cols) {
   }
 }
 
-// x ← (I − M Mᵀ) x for M (k×d, d ≤ kMaxContactRows) with orthonormal columns: P x with M = Cnᵀ,
-// Π x with M = Wn.
+// x ← (I − M Mᵀ) x for M (k×d, d ≤ kMaxContactRows) with orthonormal columns: P x with M = Cnᵀ.
 template <typename Basis>
 void removeSpan(const Basis& M, Eigen::Ref<Eigen::VectorXd> x) {
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = M.transpose() * x;
@@ -67,6 +67,12 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   // legs of every contact (general path; two contacts are on two feet, so their legs are apart).
   const mjModel* m = robot.model();
   for (size_t i = 0; i < (fast_ ? 1 : contacts_.size()); ++i) appendLegColumns(m, contacts_[i].site, leg_);
+  // The columns C may fill: every contact's leg (fast path: B₀'s leg and the second contact's).
+  // The last contact's leg first (the joints C is solved for are chosen among them), then the other.
+  appendLegColumns(m, contacts_.back().site, cand_);
+  ecand_ = static_cast<int>(cand_.size());
+  if (contacts_.size() == 2) appendLegColumns(m, contacts_[0].site, cand_);
+  if (static_cast<int>(cand_.size()) > kMaxLegColumns) throw std::logic_error("ContactSpace: legs with too many joints");
   if (fast_) {
     d_ = c_ - 6;
   } else {
@@ -83,10 +89,22 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   // C and W have at most c rows / columns (fast path: exactly d = c − 6).
   const int d_max = fast_ ? d_ : c_;
   C_.resize(d_max, k_);
-  CnT_.resize(k_, d_max);
-  Wn_.resize(k_, d_max);
+  CnT_.setZero(k_, d_max);
   Zint_.resize(c_, d_max);
   Zint_.setZero();
+  const int sc = static_cast<int>(cand_.size());
+  Ccand_.resize(std::min(d_max, kMaxContactRows), sc);
+  G_.resize(Ccand_.rows(), sc);
+  keep_.resize(k_);
+  elim_.resize(k_);
+  fcand_.resize(sc);
+  fpos_.resize(sc);
+  Hr_.resize(k_, k_);
+  HkeG_.resize(k_, sc);
+  Hke_.resize(k_, std::min(d_max, kMaxContactRows));
+  runs_src_.resize(k_);
+  runs_dst_.resize(k_);
+  runs_len_.resize(k_);
 }
 
 bool ContactSpace::compute() {
@@ -107,14 +125,16 @@ bool ContactSpace::compute() {
   lambdaDrift_ = -JcDotQdot_;
   lambdaDrift_.noalias() += X_.transpose() * xb_;
   llt_c_.solveInPlace(lambdaDrift_);
-  tmp_n_ = -robot_.bias();
-  tmp_n_.noalias() += JcT_ * lambdaDrift_;
-  robot_.solveA(qddDrift_, tmp_n_);
+  // A⁻¹ = SᵀS with S = D^(-1/2) L⁻ᵀ (X = S J_cᵀ, xb = S (b+g)): q̈₀ = Sᵀ(X λ₀ − xb).
+  qddDrift_ = -xb_;
+  qddDrift_.noalias() += X_ * lambdaDrift_;
+  robot_.solveAHalfTransposed(qddDrift_);
 
   if (!(fast_ ? computeFastBase() : computeGeneralBase())) return false;
-  if (!computeH()) return false;
+  computeH();
   phi_rank_ = k_ - d_;
-  return d_ == 0 || orthonormalizeConstraints();
+  if (d_ > 0 && !eliminateConstraints()) return false;
+  return factorReducedInertia();
 }
 
 bool ContactSpace::computeFastBase() {
@@ -225,7 +245,7 @@ bool ContactSpace::computeGeneralBase() {
   return true;
 }
 
-bool ContactSpace::computeH() {
+void ContactSpace::computeH() {
   // H₀ = T₀ᵀAT₀ = A_aa + A_ab B₀ + B₀ᵀ A_ba + B₀ᵀ A_bb B₀, A_aa changed on the leg rows and columns
   // only; then H = H₀ − Ẽ Ẽᵀ where the contacts leave base directions free (general path).
   const int s = static_cast<int>(leg_.size());
@@ -241,31 +261,94 @@ bool ContactSpace::computeH() {
   }
   // One outer product per free direction: each is exactly symmetric, so H stays so.
   for (int l = 0; l < f_; ++l) H_.noalias() -= Et_.col(l) * Et_.col(l).transpose();
-  llt_H_.compute(H_);
-  return wellConditioned(llt_H_, conditionTolerance());
 }
 
-bool ContactSpace::orthonormalizeConstraints() {
-  // C and W = L⁻¹Cᵀ, orthonormalized by their d×d Gram factors:
-  // Cnᵀ = Cᵀ L_C⁻ᵀ with C Cᵀ = L_C L_Cᵀ, Wn = W L_W⁻ᵀ with WᵀW = L_W L_Wᵀ. (Cnᵀ as a k×d
-  // right-hand solve: the left-hand one on the d×k C costs three times as many instructions.)
+bool ContactSpace::eliminateConstraints() {
+  // C on the legs' columns (zero elsewhere): C Cᵀ = L_C L_Cᵀ and Cnᵀ = Cᵀ L_C⁻ᵀ (P = I − Cnᵀ Cn).
+  // The d joints e solved for: the last contact's leg when it has d joints, else the first d pivots
+  // of a column-pivoted QR of C on that leg; C_e q̇_e + C_f q̇_f = 0 ⇒ q̇_e = G q̇_f, G = −C_e⁻¹C_f.
   const double tol = conditionTolerance();
-  const auto C = C_.topRows(d_);
-  auto CnT = CnT_.leftCols(d_);
-  auto Wn = Wn_.leftCols(d_);
-  Wn = C.transpose();
-  llt_H_.matrixL().solveInPlace(Wn);
+  const int sc = static_cast<int>(cand_.size()), nf = sc - d_, r = k_ - d_;
+  auto Cc = Ccand_.topRows(d_);
+  for (int i = 0; i < sc; ++i) Cc.col(i) = C_.col(cand_[i]).head(d_);
   MatrixCC M(d_, d_);
-  M.noalias() = C * C.transpose();
+  M.noalias() = Cc * Cc.transpose();
   const Eigen::LLT<MatrixCC> llt_C(M);
   if (!wellConditioned(llt_C, tol)) return false;
-  CnT = C.transpose();
+  MatrixSD CnT = Cc.transpose();
   llt_C.matrixU().solveInPlace<Eigen::OnTheRight>(CnT);
-  M.noalias() = Wn.transpose() * Wn;
-  const Eigen::LLT<MatrixCC> llt_W(M);
-  if (!wellConditioned(llt_W, tol)) return false;
-  llt_W.matrixU().solveInPlace<Eigen::OnTheRight>(Wn);
+  for (int i = 0; i < sc; ++i) CnT_.row(cand_[i]).head(d_) = CnT.row(i);
+  // order[0, d): e; order[d, sc): f (as positions in cand_).
+  std::array<int, kMaxLegColumns> order;
+  for (int i = 0; i < sc; ++i) order[i] = i;
+  if (d_ < ecand_) {
+    qr_C_.compute(Cc.leftCols(ecand_));
+    for (int i = 0; i < ecand_; ++i) order[i] = qr_C_.colsPermutation().indices()[i];
+  } else if (d_ > ecand_) {
+    return false;
+  }
+  MatrixCC Ce(d_, d_);
+  MatrixDS Cf(d_, nf);
+  for (int i = 0; i < d_; ++i) Ce.col(i) = Cc.col(order[i]);
+  for (int j = 0; j < nf; ++j) Cf.col(j) = Cc.col(order[d_ + j]);
+  lu_C_.compute(Ce);
+  const auto u = lu_C_.matrixLU().diagonal().cwiseAbs();
+  if (!(u.minCoeff() >= tol * u.maxCoeff())) return false;
+  auto G = G_.topLeftCorner(d_, nf);
+  G.noalias() = -(lu_C_.solve(Cf));
+  // The free joints in ascending order (as runs of consecutive joints), and where the free
+  // candidates sit among them.
+  std::fill(elim_.begin(), elim_.end(), 0);
+  for (int i = 0; i < d_; ++i) elim_[cand_[order[i]]] = 1;
+  runs_ = 0;
+  for (int a = 0, i = 0; a < k_; ++a) {
+    if (elim_[a]) continue;
+    if (runs_ == 0 || runs_src_[runs_ - 1] + runs_len_[runs_ - 1] != a) {
+      runs_src_[runs_] = a, runs_dst_[runs_] = i, runs_len_[runs_] = 0, ++runs_;
+    }
+    ++runs_len_[runs_ - 1];
+    keep_[i++] = a;
+  }
+  for (int i = 0; i < d_; ++i) elim_[i] = cand_[order[i]];
+  for (int j = 0; j < nf; ++j) {
+    fcand_[j] = cand_[order[d_ + j]];
+    fpos_[j] = static_cast<int>(std::lower_bound(keep_.begin(), keep_.begin() + r, fcand_[j]) - keep_.begin());
+  }
+  // H_r = H_kk + H_ke G̃ + G̃ᵀ H_ek + G̃ᵀ H_ee G̃, G̃ = G on the free candidates' positions.
+  auto Hr = Hr_.topLeftCorner(r, r);
+  auto Hke = Hke_.topLeftCorner(r, d_);
+  for (int a = 0; a < runs_; ++a) {
+    for (int b = 0; b < runs_; ++b) {
+      Hr.block(runs_dst_[a], runs_dst_[b], runs_len_[a], runs_len_[b]) =
+          H_.block(runs_src_[a], runs_src_[b], runs_len_[a], runs_len_[b]);
+    }
+    for (int e = 0; e < d_; ++e) Hke.col(e).segment(runs_dst_[a], runs_len_[a]) = H_.col(elim_[e]).segment(runs_src_[a], runs_len_[a]);
+  }
+  auto HkeG = HkeG_.topLeftCorner(r, nf);
+  HkeG.noalias() = Hke * G;
+  MatrixCC Hee(d_, d_);
+  for (int e = 0; e < d_; ++e) {
+    for (int l = 0; l < d_; ++l) Hee(l, e) = H_(elim_[l], elim_[e]);
+  }
+  MatrixDS HeeG(d_, nf);
+  HeeG.noalias() = Hee * G;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxLegColumns> GtHeeG(nf, nf);
+  GtHeeG.noalias() = G.transpose() * HeeG;
+  for (int j = 0; j < nf; ++j) {
+    Hr.col(fpos_[j]) += HkeG.col(j);
+    Hr.row(fpos_[j]) += HkeG.col(j).transpose();
+    for (int i = 0; i < nf; ++i) Hr(fpos_[i], fpos_[j]) += GtHeeG(i, j);
+  }
   return true;
+}
+
+bool ContactSpace::factorReducedInertia() {
+  if (d_ == 0) {
+    llt_H_.compute(H_);
+  } else {
+    llt_H_.compute(Hr_.topLeftCorner(k_ - d_, k_ - d_));
+  }
+  return wellConditioned(llt_H_, conditionTolerance());
 }
 
 Eigen::MatrixXd ContactSpace::JbarcT() const {
@@ -286,12 +369,12 @@ void ContactSpace::wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::R
 }
 
 void ContactSpace::wrenchFunctional(const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::VectorXd> g) const {
-  // wᵀ Λ_c J_c A⁻¹ Sᵀ = (A⁻¹ J_cᵀ Λ_c w)ᵀ on the actuated coordinates.
+  // wᵀ Λ_c J_c A⁻¹ Sᵀ = (A⁻¹ J_cᵀ Λ_c w)ᵀ on the actuated coordinates, A⁻¹ J_cᵀ = Sᵀ X.
   tmp_c_ = w;
   llt_c_.solveInPlace(tmp_c_);
-  tmp_n_.noalias() = JcT_ * tmp_c_;
-  robot_.solveA(tmp_n2_, tmp_n_);
-  g = tmp_n2_.tail(k_);
+  tmp_n_.noalias() = X_ * tmp_c_;
+  robot_.solveAHalfTransposed(tmp_n_);
+  g = tmp_n_.tail(k_);
 }
 
 void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> JT) const {
@@ -321,43 +404,69 @@ void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {
   for (Eigen::Index j = 0; j < x.cols(); ++j) removeSpan(CnT_.leftCols(d_), x.col(j));
 }
 
-void ContactSpace::applyPi(Eigen::Ref<Eigen::MatrixXd> X) const {
-  for (Eigen::Index j = 0; j < X.cols(); ++j) applyPiVector(X.col(j));
+void ContactSpace::applyPhiRootVector(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const {
+  // y = L⁻¹ Qᵀ x, Qᵀ x = x_keep + G̃ᵀ x_e.
+  if (d_ == 0) {
+    y = x;
+  } else {
+    const int nf = static_cast<int>(cand_.size()) - d_;
+    for (int a = 0; a < runs_; ++a) y.segment(runs_dst_[a], runs_len_[a]) = x.segment(runs_src_[a], runs_len_[a]);
+    for (int j = 0; j < nf; ++j) {
+      double sum = 0.0;
+      for (int e = 0; e < d_; ++e) sum += G_(e, j) * x[elim_[e]];
+      y[fpos_[j]] += sum;
+    }
+  }
+  llt_H_.matrixL().solveInPlace(y);
 }
 
-void ContactSpace::applyPiVector(Eigen::Ref<Eigen::VectorXd> x) const {
-  if (d_ == 0) return;
-  removeSpan(Wn_.leftCols(d_), x);
+void ContactSpace::applyPhiRootTVector(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x) const {
+  // x = Q L⁻ᵀ y: z = L⁻ᵀ y on the free joints, G z on the ones solved for.
+  if (d_ == 0) {
+    x = y;
+    llt_H_.matrixU().solveInPlace(x);
+    return;
+  }
+  const int r = k_ - d_, nf = static_cast<int>(cand_.size()) - d_;
+  auto z = tmp_k_.head(r);
+  z = y;
+  llt_H_.matrixU().solveInPlace(z);
+  for (int a = 0; a < runs_; ++a) x.segment(runs_src_[a], runs_len_[a]) = z.segment(runs_dst_[a], runs_len_[a]);
+  for (int e = 0; e < d_; ++e) {
+    double sum = 0.0;
+    for (int j = 0; j < nf; ++j) sum += G_(e, j) * z[fpos_[j]];
+    x[elim_[e]] = sum;
+  }
 }
 
-void ContactSpace::applyPhiRootVector(Eigen::Ref<Eigen::VectorXd> x) const {
-  llt_H_.matrixL().solveInPlace(x);
-  applyPiVector(x);
+void ContactSpace::applyPhiRoot(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> Y) const {
+  for (Eigen::Index j = 0; j < X.cols(); ++j) {
+    Eigen::VectorXd y(k_ - d_);
+    applyPhiRootVector(X.col(j), y);
+    Y.col(j) = y;
+  }
 }
 
-void ContactSpace::applyPhiRootTVector(Eigen::Ref<Eigen::VectorXd> x) const {
-  applyPiVector(x);
-  llt_H_.matrixU().solveInPlace(x);
+void ContactSpace::applyPhiRootT(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> X) const {
+  for (Eigen::Index j = 0; j < Y.cols(); ++j) {
+    Eigen::VectorXd x(k_);
+    applyPhiRootTVector(Y.col(j), x);
+    X.col(j) = x;
+  }
 }
 
-void ContactSpace::applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const {
-  llt_H_.matrixL().solveInPlace(X);
-  applyPi(X);
-}
-
-void ContactSpace::applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const {
-  applyPi(X);
-  llt_H_.matrixU().solveInPlace(X);
-}
-
-void ContactSpace::applyPhiRootRight(Eigen::Ref<Eigen::MatrixXd> Y, Eigen::Ref<Eigen::MatrixXd> scratch) const {
-  llt_H_.matrixU().solveInPlace<Eigen::OnTheRight>(Y);
-  if (d_ == 0) return;
-  // Y ← Y Π = Y − (Y Wn) Wnᵀ, over Y's contiguous columns: T = Y Wn (rows×d), Y −= T Wnᵀ.
-  const auto Wn = Wn_.leftCols(d_);
-  auto T = scratch.leftCols(d_);
-  T.noalias() = Y * Wn;
-  Y.noalias() -= T * Wn.transpose();
+void ContactSpace::applyPhiRootRight(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> YRt) const {
+  // Y Q = Y_keep + Y_e G̃ (contiguous columns), then Y Q L⁻ᵀ.
+  if (d_ == 0) {
+    YRt = Y;
+  } else {
+    const int nf = static_cast<int>(cand_.size()) - d_;
+    for (int a = 0; a < runs_; ++a) YRt.middleCols(runs_dst_[a], runs_len_[a]) = Y.middleCols(runs_src_[a], runs_len_[a]);
+    for (int j = 0; j < nf; ++j) {
+      for (int e = 0; e < d_; ++e) YRt.col(fpos_[j]) += G_(e, j) * Y.col(elim_[e]);
+    }
+  }
+  llt_H_.matrixU().solveInPlace<Eigen::OnTheRight>(YRt);
 }
 
 void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {

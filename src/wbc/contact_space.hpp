@@ -50,15 +50,23 @@ bool wellConditioned(const Decomposition& dec, double tol) {
   return choleskyPivotRatio(dec) >= tol;
 }
 
+// Most actuated columns a contact set's legs have (the candidates for the joints that C's rows
+// are solved for); the constructor checks it.
+inline constexpr int kMaxLegColumns = 16;
+
 // Contact-space quantities for one contact set (one or two contacts of any type, c rows).
 //
 // Reduced coordinates: q̇ = T q̇_a with T = [B; I] (n×k) spans the velocities that keep the
 // first contact's constraints or, when it leaves base directions free, completes them
 // A-orthogonally. Then
-//   H = Tᵀ A T (k×k, SPD, = L Lᵀ)            actuated inertia through T,
+//   H = Tᵀ A T (k×k, SPD)                    actuated inertia through T,
 //   C (d×k)                                  the constraints left on q̈_a (d ≥ 0 rows),
 //   P = I − C⁺C (k×k)                        projector onto the q̇_a that keep every contact,
-//   Φ = L⁻ᵀ Π L⁻¹, Π = I − W (WᵀW)⁻¹ Wᵀ, W = L⁻¹Cᵀ   (d = 0: Π = I, Φ = H⁻¹),
+//   Q (k×r, r = k − d)                       a basis of null C: C solved for d joints of the
+//                                            contacts' legs (q̇_e = G q̇_f, e chosen by a
+//                                            column-pivoted QR of C on those legs' columns),
+//                                            the other r joints free (d = 0: Q = I),
+//   H_r = Qᵀ H Q = L Lᵀ (r×r),  Φ = Q H_r⁻¹ Qᵀ = Rᵀ R with R = L⁻¹ Qᵀ (r×k),
 //   Φ⁺ = P H P,  Ū = A⁻¹N_cᵀSᵀΦ⁺ = T P,  A⁻¹N_cᵀSᵀ = T Φ.
 // Fast path (first contact Sole6): B = −J_c1,base⁻¹ J_c1,act (6×k) is zero outside the s columns
 // of the first foot's leg and is stored and applied as those columns only; C = J_c2 T.
@@ -69,10 +77,11 @@ bool wellConditioned(const Decomposition& dec, double tol) {
 // C = U⊥ᵀ J_c,act. B₀ is zero outside the s columns of the contacts' legs and is stored as those
 // columns; the completion is kept as its factors Ñ = N_b L_F⁻ᵀ (6×f) and Ẽ = E L_F⁻ᵀ (k×f), f = 6 − r,
 // F = L_F L_Fᵀ, so B = B₀ − Ñ Ẽᵀ and H = T₀ᵀAT₀ − Ẽ Ẽᵀ are applied, never formed densely.
-// Why: with Q (k×(k−d)) an orthonormal basis of null C, Z = [T Q, [N_b; 0]] spans null J_c and
-// ZᵀAZ is block-diagonal, so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ gives, as S Z = [Q, 0], Φ = Q (QᵀHQ)⁻¹ Qᵀ,
-// the H-constrained inverse of H on null C (= L⁻ᵀΠL⁻¹), whose pseudo-inverse is P H P. The dense
-// definitions are checked against these in tests/wbc/contact_space_test.cpp.
+// Why: Z = [T Q, [N_b; 0]] spans null J_c and ZᵀAZ is block-diagonal, so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ
+// gives, as S Z = [Q, 0], Φ = Q (QᵀHQ)⁻¹ Qᵀ, the H-constrained inverse of H on null C (for any
+// basis Q of it), whose pseudo-inverse is P H P. C is zero outside the contacts' legs' columns
+// (J_c2 and B₀ are), so G fills only those. The dense definitions are checked against these in
+// tests/wbc/contact_space_test.cpp.
 class ContactSpace {
  public:
   // `contacts`: 1 or 2 contacts, none of type None, in row order (put a Sole6 first when there is
@@ -126,17 +135,18 @@ class ContactSpace {
   void lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const;
   // x ← P x for each column of x (k×cols); identity when d = 0.
   void project(Eigen::Ref<Eigen::MatrixXd> x) const;
-  // X ← R X with R = Π L⁻¹ (k×k), a square root of Φ: Φ = Rᵀ R, so Yᵀ Φ Y = (RY)ᵀ(RY).
-  void applyPhiRoot(Eigen::Ref<Eigen::MatrixXd> X) const;
-  // X ← Rᵀ X = L⁻ᵀ Π X; after applyPhiRoot, X holds Φ times the original X.
-  void applyPhiRootT(Eigen::Ref<Eigen::MatrixXd> X) const;
-  // The same two for one vector x (k), with Eigen's vector triangular solves (a one-column
-  // matrix would take the blocked matrix solve, several times dearer).
-  void applyPhiRootVector(Eigen::Ref<Eigen::VectorXd> x) const;
-  void applyPhiRootTVector(Eigen::Ref<Eigen::VectorXd> x) const;
-  // Y ← Y Rᵀ = Y L⁻ᵀ Π (rows×k): applyPhiRoot on Yᵀ, transposed, so Y Φ Yᵀ = (Y Rᵀ)(Y Rᵀ)ᵀ.
-  // `scratch` is rows×(at least rows()) workspace.
-  void applyPhiRootRight(Eigen::Ref<Eigen::MatrixXd> Y, Eigen::Ref<Eigen::MatrixXd> scratch) const;
+  // Y = R X (phiRank()×cols) for X (k×cols), R = L⁻¹Qᵀ a square root of Φ: Φ = Rᵀ R, so
+  // Xᵀ Φ X = (RX)ᵀ(RX). Column by column; for tests.
+  void applyPhiRoot(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> Y) const;
+  // X = Rᵀ Y (k×cols) for Y (phiRank()×cols); Rᵀ R X = Φ X. Column by column; for tests.
+  void applyPhiRootT(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> X) const;
+  // y = R x (phiRank()) for one vector x (k), with Eigen's vector triangular solve; x, y distinct.
+  void applyPhiRootVector(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const;
+  // x = Rᵀ y (k) for one vector y (phiRank()); x, y distinct.
+  void applyPhiRootTVector(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x) const;
+  // YRt = Y Rᵀ = Y Q L⁻ᵀ (rows×phiRank()) for Y (rows×k), so Y Φ Yᵀ = (Y Rᵀ)(Y Rᵀ)ᵀ: the columns of
+  // Y Q, then one right-hand triangular solve over contiguous columns. Y and YRt distinct.
+  void applyPhiRootRight(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> YRt) const;
   // out = Φ⁺ x = P H P x (k); x and out must not alias.
   void applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
@@ -147,13 +157,13 @@ class ContactSpace {
   // General path: B₀, Ñ, Ẽ, C and Z from a QR or the SVD of the stacked base block. False if F is
   // near-singular.
   bool computeGeneralBase();
-  // H = Tᵀ A T from B₀ on the leg columns and, in the general path, Ẽ. False if H is near-singular.
-  bool computeH();
-  // Cnᵀ, Wn from C (d×k, in C_): orthonormalized rows of C (as columns) and columns of W = L⁻¹Cᵀ.
-  bool orthonormalizeConstraints();
-  // X ← Π X (k×cols), x ← Π x (k).
-  void applyPi(Eigen::Ref<Eigen::MatrixXd> X) const;
-  void applyPiVector(Eigen::Ref<Eigen::VectorXd> x) const;
+  // H = Tᵀ A T from B₀ on the leg columns and, in the general path, Ẽ.
+  void computeH();
+  // From C (d×k, in C_) and H: Cnᵀ (orthonormalized rows of C, as columns), the joints e solved
+  // for and G, and H_r = QᵀHQ. False if C Cᵀ or C's pivoted R₁₁ is near-singular.
+  bool eliminateConstraints();
+  // Factors H_r (H itself when d = 0). False if it is near-singular.
+  bool factorReducedInertia();
 
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   // Matrices of at most 12 rows and 6 or 12 columns, or at most 6×6, kept off the heap.
@@ -173,11 +183,33 @@ class ContactSpace {
   // Actuated indices of the columns B₀ may fill, s: the first foot's leg joints (fast path), or the
   // legs of every contact (general path), each leg from its foot up.
   std::vector<int> leg_;
-  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); C (d×k), and Cnᵀ (k×d)
-  // and Wn (k×d) with orthonormal columns spanning those of Cᵀ and W, so P = I − Cnᵀ Cn and
-  // Π = I − Wn Wnᵀ.
-  // Scratch: J_c,act on the leg columns (c×s), A_bb B₀ (6×s), A_ab B₀ (k×s), B₀ᵀA_bbB₀ (s×s).
-  Eigen::MatrixXd B_, H_, C_, CnT_, Wn_, Jleg_, AbbB_, AabB_, BtAbbB_;
+  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); C (d×k), and Cnᵀ (k×d) with
+  // orthonormal columns spanning those of Cᵀ (zero off the contacts' legs), so P = I − Cnᵀ Cn.
+  // Scratch: J_c,act on the leg columns (c×s), A_ab B₀ (6×s), A_ab B₀ (k×s), B₀ᵀA_bbB₀ (s×s).
+  Eigen::MatrixXd B_, H_, C_, CnT_, Jleg_, AbbB_, AabB_, BtAbbB_;
+  // Actuated columns of every contact's leg (where C may be non-zero), s_c of them: the last
+  // contact's leg first (its ecand_ columns hold the joints solved for), then the other.
+  std::vector<int> cand_;
+  int ecand_ = 0;
+  // The basis Q of null C: the r = k − d free joints (keep_, ascending; the first r entries) and
+  // the d joints solved for (elim_, first d entries); q̇_e = G q̇_f, where f are the free
+  // candidates (fcand_, actuated indices) at positions fpos_ of keep_. G: d×(s_c − d).
+  std::vector<int> keep_, elim_, fcand_, fpos_;
+  using MatrixDS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxLegColumns>;
+  // The transpose's shape (Cnᵀ on the candidates).
+  using MatrixSD = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxContactRows>;
+  // C on the candidates (d×s_c), and G.
+  MatrixDS Ccand_, G_;
+  // Column-pivoted QR of C on the last contact's leg (its first d pivots are e, when d is less
+  // than that leg's joints), and the LU of C_e.
+  Eigen::ColPivHouseholderQR<MatrixDS> qr_C_;
+  Eigen::PartialPivLU<MatrixCC> lu_C_;
+  // The free joints as runs_ runs of consecutive joints: runs_len_[i] joints from runs_src_[i]
+  // (actuated index) at runs_dst_[i] (reduced index).
+  int runs_ = 0;
+  std::vector<int> runs_src_, runs_dst_, runs_len_;
+  // H_r = QᵀHQ (r×r); scratch H(keep, e) (r×d) and H(keep, e) G (r×(s_c − d)).
+  Eigen::MatrixXd Hr_, Hke_, HkeG_;
   // General path, base directions the contacts leave free (f of them): Ẽ (k×f, stored k×6) and
   // Ñ (6×f), and scratch for J_base Ñ in reduce() (n×6, taken in blocks of n rows).
   Eigen::MatrixXd Et_;
@@ -192,6 +224,7 @@ class ContactSpace {
   Eigen::HouseholderQR<MatrixC6> qr_rows_{kMaxContactRows, 6};
   Eigen::JacobiSVD<MatrixC6, Eigen::ColPivHouseholderQRPreconditioner> svd_base_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
+  // Cholesky factor of H_r (of H when d = 0).
   Eigen::LLT<Eigen::MatrixXd> llt_H_;
   mutable Eigen::VectorXd tmp_k_;
   // Rows d of C (constraints left on q̈_a).

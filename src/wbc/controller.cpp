@@ -17,19 +17,17 @@ struct ModeWorkspace {
         cs(robot, contactsInRowOrder(set, foot_of_contact)),
         m(0),
         tau_task(robot.nu()),
-        tau_null(robot.nu()),
         tau_post(robot.nu()),
         qdd_post(robot.nu()),
         tau_proj(robot.nu()),
         Gbar(robot.nu()),
-        G(robot.nu()),
         g(robot.nu()),
         tmp_k(robot.nu()),
+        tmp_r(robot.nu()),
         lambda(cs.rows()),
         mz_weights(cs.rows()),
         fz_weights(cs.rows()),
         g_fz(robot.nu()),
-        G_fz(robot.nu()),
         Jsite(6, robot.nv()) {
     fz_weights.setZero();
     fz_weights[kWrenchRowForceZ] = 1.0;  // the first contact's f_z (the stance's in single support)
@@ -44,7 +42,6 @@ struct ModeWorkspace {
     xdd_ref.resize(m);
     JT.resize(m, robot.nu());
     JTRt.resize(m, robot.nu());
-    JTRtW.resize(m, cs.rows());
     LstarInv.resize(m, m);
     ldlt_task = Eigen::LDLT<Eigen::MatrixXd>(m);
     F.resize(m);
@@ -63,23 +60,26 @@ struct ModeWorkspace {
   int m;
   Eigen::MatrixXd J;
   Eigen::VectorXd Jdqd, xdd_ref;
-  // J T (m×k; J* = J T P), J T Rᵀ = (R (J T)ᵀ)ᵀ (m×k, Φ = RᵀR), scratch for it (m×c), Λ*⁻¹
-  // (m×m, lower triangle).
-  Eigen::MatrixXd JT, JTRt, JTRtW, LstarInv;
+  // J T (m×k; J* = J T P), J T Rᵀ = (R (J T)ᵀ)ᵀ (m×r in its first r = rank Φ columns, Φ = RᵀR),
+  // Λ*⁻¹ (m×m, lower triangle).
+  Eigen::MatrixXd JT, JTRt, LstarInv;
   // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
   // Cholesky missed the straight-kneed single support by six orders of magnitude).
   Eigen::LDLT<Eigen::MatrixXd> ldlt_task;
   Eigen::VectorXd F, tmp_m;
-  Eigen::VectorXd tau_task, tau_null, tau_post, qdd_post;
-  Eigen::VectorXd tau_proj;  // N*ᵀ τ_null (k)
-  Eigen::VectorXd Gbar, G;  // Ḡ (k) and G (k, a row stored as a column)
+  Eigen::VectorXd tau_task, tau_post, qdd_post;
+  Eigen::VectorXd tau_proj;  // N*ᵀ (τ_post + the moment level's torque) (k)
+  Eigen::VectorXd Gbar;      // Ḡ (k)
   Eigen::VectorXd g;        // stance-foot m_z functional of J̄_cᵀSᵀ (k)
   Eigen::VectorXd tmp_k;    // scratch k
+  Eigen::VectorXd tmp_r;    // scratch for R x (its first rank Φ entries)
   Eigen::VectorXd lambda;
+  // True when lambda already holds the predicted wrench of result_.tau (distributeLoad's).
+  bool lambda_current = false;
   Eigen::VectorXd mz_weights;  // the moment level's m_z = w·λ (c; see momentWeights)
-  // The stance contact's normal force f_z = w·λ (c; set once), its functional (k) and that
-  // through N* (k): for the edge's yaw friction bound (FootMomentPolicy::edge_yaw_friction_m).
-  Eigen::VectorXd fz_weights, g_fz, G_fz;
+  // The stance contact's normal force f_z = w·λ (c; set once) and its functional (k): for the
+  // edge's yaw friction bound (FootMomentPolicy::edge_yaw_friction_m).
+  Eigen::VectorXd fz_weights, g_fz;
   // True on a tick whose moment level also bounds m_z by the stance edge's yaw friction.
   bool edge_friction = false;
   // True on a tick whose mz_weights are both feet's total about the load-weighted point.
@@ -91,25 +91,24 @@ struct ModeWorkspace {
 
   // Contact i's share of the vertical load when the left foot's is share_left (0..1).
   double loadShare(int i, double share_left) const { return foot_of_contact[i] == 0 ? share_left : 1.0 - share_left; }
-  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (J T Rᵀ) (R x); x, out, tmp_k distinct.
+  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (J T Rᵀ) (R x); x, out distinct.
   void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
-    tmp_k = x;
-    cs.applyPhiRootVector(tmp_k);
-    tmp_m.noalias() = JTRt * tmp_k;
+    const int r = cs.phiRank();
+    cs.applyPhiRootVector(x, tmp_r.head(r));
+    tmp_m.noalias() = JTRt.leftCols(r) * tmp_r.head(r);
     ldlt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
     cs.project(out);
     out = x - out;
   }
-  // out = N* x = x − Φ J*ᵀ Λ* (J* x) (k), with Φ J*ᵀ = Rᵀ (J T Rᵀ)ᵀ; x, out, tmp_k distinct.
-  void applyNstar(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+  // out = J*ᵀ Λ* J* x (k) = P (J T)ᵀ Λ* (J T) P x, so that Φ⁻¹ N* = Φ⁻¹ − J*ᵀΛ*J*; x, out distinct.
+  void applyTaskProjector(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
     out = x;
     cs.project(out);
     tmp_m.noalias() = JT * out;
     ldlt_task.solveInPlace(tmp_m);
-    tmp_k.noalias() = JTRt.transpose() * tmp_m;
-    cs.applyPhiRootTVector(tmp_k);
-    out = x - tmp_k;
+    out.noalias() = JT.transpose() * tmp_m;
+    cs.project(out);
   }
 };
 
@@ -206,9 +205,9 @@ void WholeBodyController::predictAcceleration(const ContactSet& c, const Eigen::
                                               Eigen::VectorXd& qdd) const {
   // q̈ = q̈₀ + A⁻¹N_cᵀSᵀτ = q̈₀ + T Φ τ.
   ModeWorkspace& w = mode(c);
-  w.tmp_k = tau;
-  w.cs.applyPhiRootVector(w.tmp_k);
-  w.cs.applyPhiRootTVector(w.tmp_k);
+  const int r = w.cs.phiRank();
+  w.cs.applyPhiRootVector(tau, w.tmp_r.head(r));
+  w.cs.applyPhiRootTVector(w.tmp_r.head(r), w.tmp_k);
   qdd.resize(n_);
   w.cs.lift(w.tmp_k, qdd);
   qdd += w.cs.qddDrift();
@@ -253,24 +252,27 @@ void WholeBodyController::setJointPostureGains(int joint, double kp, double kd) 
 }
 
 void WholeBodyController::momentLevel(ModeWorkspace& w) {
-  // Stance-foot vertical moment (eqs. 13-17): m_z = w·λ about the stance contact's site.
+  // Stance-foot vertical moment (eqs. 13-17): m_z = w·λ about the stance contact's site, G = g N*ᵀ.
+  // w.tau_proj holds N*ᵀ τ_post already, so G τ_post = g N*ᵀ τ_post needs no N* of its own.
   const ContactSpace& cs = w.cs;
   cs.wrenchFunctional(w.mz_weights, w.g);
-  w.applyNstar(w.g, w.G);  // G = g N*ᵀ, stored as a column
   // Ḡ = Φ⁻¹Gᵀ/(GΦ⁻¹Gᵀ): the dynamically consistent inverse of a torque→force map (the same
   // relation as J*ᵀ to J̄*ᵀ = Λ*J*Φ), i.e. the torque of least acceleration energy giving m̃.
-  cs.applyPhiPinv(w.G, w.tau_null);  // Φ⁻¹ Gᵀ
-  const double GPhiG = w.G.dot(w.tau_null);
-  cs.applyPhiPinv(w.g, w.tmp_k);  // Φ⁻¹ gᵀ
-  const double gPhig = w.g.dot(w.tmp_k);
+  // Φ⁻¹N* = Φ⁻¹ − J*ᵀΛ*J* is symmetric and N*² = N*, so Φ⁻¹Gᵀ = Φ⁻¹gᵀ − J*ᵀΛ*J* gᵀ and
+  // GΦ⁻¹Gᵀ = g Φ⁻¹Gᵀ.
+  cs.applyPhiPinv(w.g, w.Gbar);  // Φ⁻¹ gᵀ
+  const double gPhig = w.g.dot(w.Gbar);
+  w.applyTaskProjector(w.g, w.tmp_k);
+  w.Gbar -= w.tmp_k;  // Φ⁻¹ Gᵀ
+  const double GPhiG = w.g.dot(w.Gbar);
+  const double G_tau_post = w.g.dot(w.tau_proj);
   const double m_z_task = w.mz_weights.dot(cs.lambdaDrift()) - w.g.dot(w.tau_task);
-  const double m_z_free = m_z_task - w.G.dot(w.tau_post);
+  const double m_z_free = m_z_task - G_tau_post;
   double bound = w.mz_bound;
   if (w.edge_friction) {
     // The normal force of the same torque as m_z_free: τ_task + N*ᵀ τ_post.
     cs.wrenchFunctional(w.fz_weights, w.g_fz);
-    w.applyNstar(w.g_fz, w.G_fz);
-    const double f_z_free = cs.lambdaDrift()[kWrenchRowForceZ] - w.g_fz.dot(w.tau_task) - w.G_fz.dot(w.tau_post);
+    const double f_z_free = cs.lambdaDrift()[kWrenchRowForceZ] - w.g_fz.dot(w.tau_task) - w.g_fz.dot(w.tau_proj);
     const double friction_bound = moment_policy_.edge_yaw_friction_m * std::max(f_z_free, 0.0);
     result_.edge_friction_bound = friction_bound < bound && std::abs(moment_policy_.share * m_z_free) > friction_bound;
     bound = std::min(bound, friction_bound);
@@ -282,12 +284,11 @@ void WholeBodyController::momentLevel(ModeWorkspace& w) {
   // the moment's torque authority the tasks leave. |Ḡ| grows as 1/√(GΦ⁻¹Gᵀ): below the tolerance
   // G is rounding noise and m̃ would need 1/√tol = 10⁶ times the torque it needs with no tasks.
   if (GPhiG > kMomentAuthorityTolerance * gPhig) {
-    w.Gbar = w.tau_null / GPhiG;
-    // τ_null = Ḡ m̃ + (I − Ḡ G) τ_post
+    w.Gbar /= GPhiG;
+    // N*ᵀ τ_null with τ_null = Ḡ m̃ + (I − Ḡ G) τ_post and N*ᵀ Ḡ = Ḡ: N*ᵀ τ_post + Ḡ (m̃ − G τ_post).
     const double m_tilde = m_z_task - m_d;
-    w.tau_null = w.tau_post - w.Gbar * w.G.dot(w.tau_post) + w.Gbar * m_tilde;
+    w.tau_proj += w.Gbar * (m_tilde - G_tau_post);
   } else {
-    w.tau_null = w.tau_post;
     result_.moment_level_dropped = true;
   }
 }
@@ -386,6 +387,9 @@ ControlStatus WholeBodyController::distributeLoad(ModeWorkspace& w, const TaskRe
   // τ_int = (J_cᵀ Z y) on the actuated joints.
   const VectorC Zy = Z * y;
   result_.tau.noalias() += cs.Jc().rightCols(k_).transpose() * Zy;
+  // The internal wrenches change λ by −Z y and nothing else.
+  w.lambda -= Zy;
+  w.lambda_current = true;
   return ControlStatus::Ok;
 }
 
@@ -398,9 +402,10 @@ void WholeBodyController::finishTorque(ModeWorkspace& w) {
       ++result_.saturated;
     }
   }
-  // Predicted contact wrench for the torque actually applied (eq. 3), per foot at its sole site.
+  // Predicted contact wrench for the torque actually applied (eq. 3), per foot at its sole site:
+  // the load distribution's when no torque was clipped.
   const ContactSpace& cs = w.cs;
-  cs.wrench(result_.tau, w.lambda);
+  if (result_.saturated > 0 || !w.lambda_current) cs.wrench(result_.tau, w.lambda);
   for (auto& wr : result_.wrench_pred) wr.setZero();
   for (int i = 0; i < static_cast<int>(cs.contacts().size()); ++i) {
     const Contact& ct = cs.contacts()[i];
@@ -418,6 +423,7 @@ void WholeBodyController::finishTorque(ModeWorkspace& w) {
 const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   ModeWorkspace& w = mode(ref.contacts);
   ContactSpace& cs = w.cs;
+  w.lambda_current = false;
   result_.status = ControlStatus::Ok;
   result_.moment_level_dropped = false;
   result_.edge_friction_bound = false;
@@ -431,10 +437,10 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   // Tasks (eqs. 5-10): J* = J Ū = J T P, Λ*⁻¹ = J* Φ J*ᵀ = (J* Rᵀ)(J* Rᵀ)ᵀ (Φ P = Φ, so J T Rᵀ
   // serves), c_x = J̇q̇ + J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
   cs.reduce(w.J, w.JT);
-  w.JTRt = w.JT;
-  cs.applyPhiRootRight(w.JTRt, w.JTRtW);
+  auto JTRt = w.JTRt.leftCols(cs.phiRank());
+  cs.applyPhiRootRight(w.JT, JTRt);
   w.LstarInv.setZero();
-  w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(w.JTRt);
+  w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(JTRt);
   w.ldlt_task.compute(w.LstarInv);
   result_.task_pivot_ratio = choleskyPivotRatio(w.ldlt_task);
   if (!(result_.task_pivot_ratio >= taskPivotTolerance())) {
@@ -449,13 +455,9 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
 
   postureTorque(w);
   result_.m_z_task = 0.0;
-  if (momentWeights(w, ref)) {
-    momentLevel(w);
-  } else {
-    w.tau_null = w.tau_post;
-  }
   // Task null space N*ᵀ = I − J*ᵀ J̄*ᵀ with J̄*ᵀ = Λ* J* Φ (eq. 12), applied without forming it.
-  w.applyNstarT(w.tau_null, w.tau_proj);
+  w.applyNstarT(w.tau_post, w.tau_proj);
+  if (momentWeights(w, ref)) momentLevel(w);
   result_.tau = w.tau_task + w.tau_proj;
 
   result_.status = distributeLoad(w, ref);

@@ -174,7 +174,8 @@ class WholeBodyController {
   void buildTasks(ModeWorkspace& w, const TaskReference& ref);
   // The posture torque τ_post = Φ⁺(q̈_post − c_s) (controller-math.md §4) with range keeping.
   void postureTorque(ModeWorkspace& w);
-  // The foot-moment level (eqs. 13-17) into w.tau_null for the moment m_z = w.mz_weights·λ.
+  // The foot-moment level (eqs. 13-17) for the moment m_z = w.mz_weights·λ: adds its torque to
+  // w.tau_proj, which holds N*ᵀ τ_post.
   void momentLevel(ModeWorkspace& w);
   // Fills w.mz_weights (c) with the moment level's functional for this tick and returns true when
   // the level acts: the stance contact's m_z in single support, or both feet's total m_z about the

@@ -53,9 +53,10 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
 
   // The operators, applied to the columns of I.
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(k, k);
-  Eigen::MatrixXd phi = I;
-  cs.applyPhiRoot(phi);
-  cs.applyPhiRootT(phi);
+  const int r = cs.phiRank();
+  Eigen::MatrixXd root(r, k), phi(k, k);
+  cs.applyPhiRoot(I, root);
+  cs.applyPhiRootT(root, phi);
   Eigen::MatrixXd phi_pinv(k, k), ubar(n, k), t_phi(n, k);
   for (int j = 0; j < k; ++j) {
     Eigen::VectorXd col(k);
@@ -74,25 +75,24 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
   {
     std::srand(5);
     const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(7, k);
-    Eigen::MatrixXd YRt = Y, scratch(7, cs.rows());
-    cs.applyPhiRootRight(YRt, scratch);
-    Eigen::MatrixXd RYt = Y.transpose();
-    cs.applyPhiRoot(RYt);
+    Eigen::MatrixXd YRt(7, r);
+    cs.applyPhiRootRight(Y, YRt);
+    Eigen::MatrixXd RYt(r, 7);
+    cs.applyPhiRoot(Y.transpose(), RYt);
     EXPECT_LT((YRt - RYt.transpose()).norm(), 1e-12 * RYt.norm());
     const Eigen::MatrixXd YPhiYt = Y * Phi * Y.transpose();
     EXPECT_LT((YRt * YRt.transpose() - YPhiYt).norm(), 1e-9 * YPhiYt.norm());
   }
-  // The vector forms of R and Rᵀ (the tick's N*ᵀ, N* and predicted q̈) equal the matrix ones.
+  // R has full row rank r: R Rᵀ is invertible (Φ = RᵀR has rank r), and Rᵀ is R's transpose.
   {
     std::srand(6);
-    Eigen::VectorXd x = Eigen::VectorXd::Random(k), y = Eigen::VectorXd::Random(k);
-    Eigen::MatrixXd X = x, Y = y;
-    cs.applyPhiRoot(X);
-    cs.applyPhiRootVector(x);
-    EXPECT_LT((X.col(0) - x).norm(), 1e-12 * x.norm());
-    cs.applyPhiRootT(Y);
-    cs.applyPhiRootTVector(y);
-    EXPECT_LT((Y.col(0) - y).norm(), 1e-12 * y.norm());
+    const Eigen::VectorXd x = Eigen::VectorXd::Random(k), y = Eigen::VectorXd::Random(r);
+    Eigen::VectorXd Rx(r), Rty(k);
+    cs.applyPhiRootVector(x, Rx);
+    cs.applyPhiRootTVector(y, Rty);
+    EXPECT_LT(std::abs(y.dot(Rx) - Rty.dot(x)), 1e-12 * y.norm() * Rx.norm() + 1e-12 * x.norm() * Rty.norm());
+    const Eigen::MatrixXd RRt = root * root.transpose();
+    EXPECT_GT(Eigen::FullPivLU<Eigen::MatrixXd>(RRt).rank(), r - 1);
   }
   EXPECT_LT((phi_pinv - PhiPinv).norm(), 1e-9 * PhiPinv.norm());
   EXPECT_LT((ubar - Ubar).norm(), 1e-9 * Ubar.norm());
