@@ -73,6 +73,8 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   ecand_ = static_cast<int>(cand_.size());
   if (contacts_.size() == 2) appendLegColumns(m, contacts_[0].site, cand_);
   if (static_cast<int>(cand_.size()) > kMaxLegColumns) throw std::logic_error("ContactSpace: legs with too many joints");
+  xrows_ = 6;
+  for (int a : cand_) xrows_ = std::max(xrows_, 6 + a + 1);
   if (fast_) {
     d_ = c_ - 6;
   } else {
@@ -116,18 +118,21 @@ bool ContactSpace::compute() {
   JcT_ = Jc_.transpose();
   robot_.solveAHalf(X_, JcT_);
   LcInv_.setZero();
-  LcInv_.selfadjointView<Eigen::Lower>().rankUpdate(X_.transpose());
+  // X's rows past the contacts' legs are exactly zero (L⁻ᵀ moves a leg's entries to its
+  // ancestors only): Λ_c⁻¹ and the products with X use its first xrows_ rows.
+  const auto X = X_.topRows(xrows_);
+  LcInv_.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
   llt_c_.compute(LcInv_);
   if (!wellConditioned(llt_c_, tol)) return false;
 
   // Drift: λ₀ = Λ_c (J_c A⁻¹(b+g) − J̇_c q̇), q̈₀ = A⁻¹(J_cᵀλ₀ − (b+g)).
   robot_.solveAHalf(xb_, robot_.bias());
   lambdaDrift_ = -JcDotQdot_;
-  lambdaDrift_.noalias() += X_.transpose() * xb_;
+  lambdaDrift_.noalias() += X.transpose() * xb_.head(xrows_);
   llt_c_.solveInPlace(lambdaDrift_);
   // A⁻¹ = SᵀS with S = D^(-1/2) L⁻ᵀ (X = S J_cᵀ, xb = S (b+g)): q̈₀ = Sᵀ(X λ₀ − xb).
   qddDrift_ = -xb_;
-  qddDrift_.noalias() += X_ * lambdaDrift_;
+  qddDrift_.head(xrows_).noalias() += X * lambdaDrift_;
   robot_.solveAHalfTransposed(qddDrift_);
 
   if (!(fast_ ? computeFastBase() : computeGeneralBase())) return false;
@@ -142,9 +147,11 @@ bool ContactSpace::computeFastBase() {
   const int s = static_cast<int>(leg_.size());
   lu_base_.compute(Jc_.topLeftCorner<6, 6>());
   if (!(lu_base_.rcond() >= conditionTolerance())) return false;
-  for (int a = 0; a < s; ++a) Jleg_.col(a).head<6>() = Jc_.col(6 + leg_[a]).head<6>();
-  B_ = lu_base_.solve(Jleg_.topRows<6>());
-  B_ *= -1.0;
+  // Column by column: a 6-vector solve is unrolled, a 6×s one takes Eigen's blocked matrix solve.
+  for (int a = 0; a < s; ++a) {
+    const Eigen::Matrix<double, 6, 1> Jcol = Jc_.col(6 + leg_[a]).head<6>();
+    B_.col(a).noalias() = -lu_base_.solve(Jcol);
+  }
   if (d_ == 0) return true;
   // Internal wrenches: the second contact's rows y are free; the first contact carries the
   // opposite of their wrench, moved rigidly to its site: [−f; −m − (p2 − p1) × f].
@@ -294,8 +301,12 @@ bool ContactSpace::eliminateConstraints() {
   lu_C_.compute(Ce);
   const auto u = lu_C_.matrixLU().diagonal().cwiseAbs();
   if (!(u.minCoeff() >= tol * u.maxCoeff())) return false;
+  // Column by column (vector solves; the d×nf matrix solve is Eigen's blocked one).
   auto G = G_.topLeftCorner(d_, nf);
-  G.noalias() = -(lu_C_.solve(Cf));
+  for (int j = 0; j < nf; ++j) {
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> Cfj = Cf.col(j);
+    G.col(j).noalias() = -lu_C_.solve(Cfj);
+  }
   // The free joints in ascending order (as runs of consecutive joints), and where the free
   // candidates sit among them.
   std::fill(elim_.begin(), elim_.end(), 0);
@@ -363,7 +374,7 @@ void ContactSpace::wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::R
   tmp_n_.head<6>().setZero();
   tmp_n_.tail(k_) = tau;
   robot_.solveAHalf(tmp_n2_, tmp_n_);
-  tmp_c_.noalias() = X_.transpose() * tmp_n2_;
+  tmp_c_.noalias() = X_.topRows(xrows_).transpose() * tmp_n2_.head(xrows_);
   llt_c_.solveInPlace(tmp_c_);
   lambda = lambdaDrift_ - tmp_c_;
 }
@@ -372,7 +383,8 @@ void ContactSpace::wrenchFunctional(const Eigen::Ref<const Eigen::VectorXd>& w, 
   // wᵀ Λ_c J_c A⁻¹ Sᵀ = (A⁻¹ J_cᵀ Λ_c w)ᵀ on the actuated coordinates, A⁻¹ J_cᵀ = Sᵀ X.
   tmp_c_ = w;
   llt_c_.solveInPlace(tmp_c_);
-  tmp_n_.noalias() = X_ * tmp_c_;
+  tmp_n_.tail(n_ - xrows_).setZero();
+  tmp_n_.head(xrows_).noalias() = X_.topRows(xrows_) * tmp_c_;
   robot_.solveAHalfTransposed(tmp_n_);
   g = tmp_n_.tail(k_);
 }

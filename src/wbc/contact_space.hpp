@@ -177,6 +177,8 @@ class ContactSpace {
   bool fast_;
   // J_c (c×n), J_cᵀ and X = D^(-1/2) L⁻ᵀ J_cᵀ (n×c; Λ_c⁻¹ = XᵀX), Λ_c⁻¹ (c×c, lower); J6: 6×n scratch.
   Eigen::MatrixXd Jc_, JcT_, X_, LcInv_, J6_;
+  // Rows of X that can be non-zero: the base and every dof up to the contacts' legs' last.
+  int xrows_ = 0;
   Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, xb_;
   Eigen::LLT<Eigen::MatrixXd> llt_c_;
   mutable Eigen::VectorXd tmp_n_, tmp_n2_, tmp_c_;

@@ -1,6 +1,7 @@
 // The robot view's half solve with MuJoCo's factor (RobotView::solveAHalf, which the contact space
 // uses for Λ_c⁻¹, the drift and the predicted wrench) gives mj_solveM2's result bit for bit, on
-// dense columns, on contact-Jacobian columns (zero off a leg and the base) and in place.
+// dense columns, on contact-Jacobian columns (zero off a leg and the base) and in place; its
+// transposed half (RobotView::solveAHalfTransposed) completes it to mj_solveM's A⁻¹ y.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -42,6 +43,26 @@ TEST(HalfSolve, EqualsMujocoBitForBit) {
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(n + 3, 8);
   view.solveAHalf(W.topRows(n), Y);
   EXPECT_TRUE((W.topRows(n).array() == ref.array()).all());
+}
+
+// Sᵀ(S y) = A⁻¹ y with S = D^(-1/2) L⁻ᵀ (solveAHalf) and Sᵀ = L⁻¹ D^(-1/2) (solveAHalfTransposed):
+// mj_solveM's result up to rounding (it divides by D once where the halves scale by D^(-1/2) twice).
+TEST(HalfSolve, TransposedHalfCompletesTheSolve) {
+  test::HumanFixture f;
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  view.update(f.data->qpos, f.data->qvel);
+  const int n = view.nv();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::VectorXd y(n);
+  for (int i = 0; i < n; ++i) y[i] = u(rng);
+  Eigen::VectorXd x(n), ref(n);
+  view.solveAHalf(x, y);
+  view.solveAHalfTransposed(x);
+  mj_solveM(view.model(), const_cast<mjData*>(view.data()), ref.data(), y.data(), 1);
+  EXPECT_LT((x - ref).norm(), 1e-12 * ref.norm());
+  EXPECT_LT((view.A() * x - y).norm(), 1e-9 * y.norm());
 }
 
 }  // namespace
