@@ -325,7 +325,14 @@ bool ContactSpace::eliminateConstraints() {
     fcand_[j] = cand_[order[d_ + j]];
     fpos_[j] = static_cast<int>(std::lower_bound(keep_.begin(), keep_.begin() + r, fcand_[j]) - keep_.begin());
   }
+  formReducedInertia();
+  return true;
+}
+
+void ContactSpace::formReducedInertia() {
   // H_r = H_kk + H_ke G̃ + G̃ᵀ H_ek + G̃ᵀ H_ee G̃, G̃ = G on the free candidates' positions.
+  const int nf = static_cast<int>(cand_.size()) - d_, r = k_ - d_;
+  const auto G = G_.topLeftCorner(d_, nf);
   auto Hr = Hr_.topLeftCorner(r, r);
   auto Hke = Hke_.topLeftCorner(r, d_);
   for (int a = 0; a < runs_; ++a) {
@@ -350,7 +357,6 @@ bool ContactSpace::eliminateConstraints() {
     Hr.row(fpos_[j]) += HkeG.col(j).transpose();
     for (int i = 0; i < nf; ++i) Hr(fpos_[i], fpos_[j]) += GtHeeG(i, j);
   }
-  return true;
 }
 
 bool ContactSpace::factorReducedInertia() {

@@ -90,8 +90,9 @@ class ContactSpace {
   ContactSpace(const robot::RobotView& robot, std::vector<Contact> contacts);
 
   // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, J_c1,base (fast
-  // path), F (general path), H, C Cᵀ or WᵀW is numerically singular beyond the documented
-  // tolerance (see conditionTolerance()).
+  // path), F (general path), C Cᵀ, C_e or H (H_r = QᵀHQ when d > 0) is numerically singular beyond
+  // the documented tolerance (see conditionTolerance()), or if d exceeds the joints of the last
+  // contact's leg (never for two feet of six joints each).
   bool compute();
 
   // Rows c = Σ contactRows over the contacts.
@@ -122,8 +123,9 @@ class ContactSpace {
   // Internal wrenches Z (c×d): contact wrenches λ = Z y that balance on the base (J_c,baseᵀ Z = 0),
   // so τ = J_c,actᵀ Z y changes λ by −Z y and no acceleration. d = c − rank J_c,base (0: none).
   const Eigen::Ref<const Eigen::MatrixXd> internalWrenches() const { return Zint_.leftCols(d_); }
-  // Cholesky pivots (of Λ_c⁻¹, F, H, C Cᵀ and WᵀW) below this fraction of the largest pivot of the
-  // same matrix count as zero, as does an LU reciprocal-condition estimate of J_c1,base below it;
+  // Cholesky pivots (of Λ_c⁻¹, F, H or H_r, and C Cᵀ) and LU pivots |U_ii| of C_e below this
+  // fraction of the largest pivot of the same matrix count as zero, as does an LU
+  // reciprocal-condition estimate of J_c1,base below it;
   // compute() then fails. Pivots lie inside the eigenvalue range, so a failure means a condition
   // number above 1/conditionTolerance() (not every such matrix is caught). Singular values of
   // J_c,base below it times the largest count as zero (the base directions the contacts leave free).
@@ -160,8 +162,11 @@ class ContactSpace {
   // H = Tᵀ A T from B₀ on the leg columns and, in the general path, Ẽ.
   void computeH();
   // From C (d×k, in C_) and H: Cnᵀ (orthonormalized rows of C, as columns), the joints e solved
-  // for and G, and H_r = QᵀHQ. False if C Cᵀ or C's pivoted R₁₁ is near-singular.
+  // for and G, and H_r = QᵀHQ. False if C Cᵀ or C_e (its LU's pivots) is near-singular, or if d
+  // exceeds the last contact's leg joints.
   bool eliminateConstraints();
+  // H_r = QᵀHQ from H, G and the free joints that eliminateConstraints() chose.
+  void formReducedInertia();
   // Factors H_r (H itself when d = 0). False if it is near-singular.
   bool factorReducedInertia();
 
