@@ -234,7 +234,7 @@ bool ContactSpace::computeGeneralBase() {
     Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> AbbN(6, f_);
     AbbN.noalias() = A.topLeftCorner<6, 6>() * Nb;
     auto E = Et_.leftCols(f_);
-    E.noalias() = A.bottomLeftCorner(k_, 6) * Nb;
+    for (int l = 0; l < f_; ++l) E.col(l).noalias() = A.bottomLeftCorner(k_, 6) * Nb.col(l);
     for (int a = 0; a < s; ++a) E.row(leg_[a]).noalias() += B_.col(a).transpose() * AbbN;
     Matrix66 F(f_, f_);
     F.noalias() = Nb.transpose() * AbbN;
@@ -273,7 +273,7 @@ void ContactSpace::computeH() {
 bool ContactSpace::eliminateConstraints() {
   // C on the legs' columns (zero elsewhere): C Cᵀ = L_C L_Cᵀ and Cnᵀ = Cᵀ L_C⁻ᵀ (P = I − Cnᵀ Cn).
   // The d joints e solved for: the last contact's leg when it has d joints, else the first d pivots
-  // of a column-pivoted QR of C on that leg; C_e q̇_e + C_f q̇_f = 0 ⇒ q̇_e = G q̇_f, G = −C_e⁻¹C_f.
+  // of a column-pivoted QR of C on that leg (found as those of an LDLT of its Gram matrix); C_e q̇_e + C_f q̇_f = 0 ⇒ q̇_e = G q̇_f, G = −C_e⁻¹C_f.
   const double tol = conditionTolerance();
   const int sc = static_cast<int>(cand_.size()), nf = sc - d_, r = k_ - d_;
   auto Cc = Ccand_.topRows(d_);
@@ -289,8 +289,12 @@ bool ContactSpace::eliminateConstraints() {
   std::array<int, kMaxLegColumns> order;
   for (int i = 0; i < sc; ++i) order[i] = i;
   if (d_ < ecand_) {
-    qr_C_.compute(Cc.leftCols(ecand_));
-    for (int i = 0; i < ecand_; ++i) order[i] = qr_C_.colsPermutation().indices()[i];
+    // The pivots of Cholesky with diagonal pivoting (LDLT) of C_legᵀC_leg: a column-pivoted QR's.
+    MatrixSS gram(ecand_, ecand_);
+    gram.noalias() = Cc.leftCols(ecand_).transpose() * Cc.leftCols(ecand_);
+    ldlt_leg_.compute(gram);
+    const auto& swaps = ldlt_leg_.transpositionsP();
+    for (int i = 0; i < ecand_; ++i) std::swap(order[i], order[swaps.coeff(i)]);
   } else if (d_ > ecand_) {
     return false;
   }
@@ -403,8 +407,12 @@ void ContactSpace::reduce(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref
   for (Eigen::Index r0 = 0; r0 < J.rows(); r0 += JNt_.rows()) {
     const Eigen::Index rows = std::min(JNt_.rows(), J.rows() - r0);
     auto JNt = JNt_.topLeftCorner(rows, f_);
-    JNt.noalias() = J.middleRows(r0, rows).leftCols<6>() * Nt_;
-    JT.middleRows(r0, rows).noalias() -= JNt * Et_.leftCols(f_).transpose();
+    // One column (and one outer product) per free direction: f is 1 to 3, where Eigen's matrix
+    // product takes its blocked path for a single column.
+    for (int l = 0; l < f_; ++l) {
+      JNt.col(l).noalias() = J.middleRows(r0, rows).leftCols<6>() * Nt_.col(l);
+      JT.middleRows(r0, rows).noalias() -= JNt.col(l) * Et_.col(l).transpose();
+    }
   }
 }
 

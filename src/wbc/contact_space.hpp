@@ -207,9 +207,10 @@ class ContactSpace {
   using MatrixSD = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxContactRows>;
   // C on the candidates (d×s_c), and G.
   MatrixDS Ccand_, G_;
-  // Column-pivoted QR of C on the last contact's leg (its first d pivots are e, when d is less
-  // than that leg's joints), and the LU of C_e.
-  Eigen::ColPivHouseholderQR<MatrixDS> qr_C_;
+  // C's Gram matrix on the last contact's leg (s_e×s_e) and its LDLT, whose first d pivots are e
+  // when d is less than that leg's joints (a column-pivoted QR's pivots), and the LU of C_e.
+  using MatrixSS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxLegColumns>;
+  Eigen::LDLT<MatrixSS> ldlt_leg_;
   Eigen::PartialPivLU<MatrixCC> lu_C_;
   // The free joints as runs_ runs of consecutive joints: runs_len_[i] joints from runs_src_[i]
   // (actuated index) at runs_dst_[i] (reduced index).
