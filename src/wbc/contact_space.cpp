@@ -90,7 +90,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   BtAbbB_.resize(s, s);
   // C and W have at most c rows / columns (fast path: exactly d = c − 6).
   const int d_max = fast_ ? d_ : c_;
-  C_.resize(d_max, k_);
+  C_.setZero(d_max, k_);  // the general path writes C on the legs' columns only
   CnT_.setZero(k_, d_max);
   Zint_.resize(c_, d_max);
   Zint_.setZero();
@@ -245,9 +245,11 @@ bool ContactSpace::computeGeneralBase() {
     llt_F.matrixU().solveInPlace<Eigen::OnTheRight>(Nt_);
   }
   if (d_ == 0) return true;
-  // C = U⊥ᵀ J_c,act; Z = U⊥.
+  // C = U⊥ᵀ J_c,act, on the legs' columns (J_c,act is zero elsewhere, and so C stays); Z = U⊥.
   const auto U = left.rightCols(d_);
-  C_.topRows(d_).noalias() = U.transpose() * Jc_.rightCols(k_);
+  MatrixDS Cleg(d_, s);
+  Cleg.noalias() = U.transpose() * Jleg_;
+  for (int a = 0; a < s; ++a) C_.col(leg_[a]).head(d_) = Cleg.col(a);
   Zint_.leftCols(d_) = U;
   return true;
 }
