@@ -65,7 +65,7 @@ struct TaskReference {
 };
 
 // Why a tick could not produce torques.
-//   SingularContact: Λ_c⁻¹, J_c1,base, H, C Cᵀ or WᵀW of the contact space (ContactSpace::compute),
+//   SingularContact: Λ_c⁻¹, J_c1,base, F, C Cᵀ, C_e or H (H_r) of the contact space (ContactSpace::compute),
 //     or the double-support load-distribution normal matrix, failed its relative pivot test.
 //   SingularTask: Λ*⁻¹ failed WholeBodyController::taskPivotTolerance() (a task lost rank, e.g.
 //     the pelvis height with straight knees).
@@ -174,7 +174,8 @@ class WholeBodyController {
   void buildTasks(ModeWorkspace& w, const TaskReference& ref);
   // The posture torque τ_post = Φ⁺(q̈_post − c_s) (controller-math.md §4) with range keeping.
   void postureTorque(ModeWorkspace& w);
-  // The foot-moment level (eqs. 13-17) into w.tau_null for the moment m_z = w.mz_weights·λ.
+  // The foot-moment level (eqs. 13-17) for the moment m_z = w.mz_weights·λ: adds its torque to
+  // w.tau_proj, which holds N*ᵀ τ_post.
   void momentLevel(ModeWorkspace& w);
   // Fills w.mz_weights (c) with the moment level's functional for this tick and returns true when
   // the level acts: the stance contact's m_z in single support, or both feet's total m_z about the
