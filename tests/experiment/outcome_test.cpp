@@ -57,11 +57,11 @@ TEST(Outcomes, AFallBeforeTheSteadyStateHasNullMeasuresAndItsTime) {
 }
 
 TEST(Outcomes, AWalkMujocoResetsReportsTheTimeItReached) {
-  // On friction 0.08 the dynamic zero-moment walk's feet slide until MuJoCo finds the state
-  // unstable and resets its data (time 0): the summary must keep the time the walk reached.
+  // On friction 0.04 the dynamic walk's feet slide until MuJoCo finds the state unstable and
+  // resets its data (time 0): the summary must keep the time the walk reached.
   const fs::path out = tempOut("reset");
   const RunSummary s =
-      runWalk(loadConfig(preset("dynamic"), {"control.foot_moment=zero", "ground.friction=0.08"}), out.string(), false);
+      runWalk(loadConfig(preset("dynamic"), {"ground.friction=0.04"}), out.string(), false);
   ASSERT_EQ(s.status, "failed") << s.reason;
   ASSERT_NE(s.reason.find("MuJoCo"), std::string::npos) << s.reason;
   EXPECT_GT(s.sim_time, 2.0) << s.reason;
