@@ -91,7 +91,7 @@ std::vector<Eigen::Vector3d> ZmpPreview::run(double x0_m, const std::vector<doub
   // Work relative to the start so that "at rest at x0" is the controller's zero state. The
   // reference every sample and its preview reach, once: past its end it holds its last value.
   const std::size_t horizon = g_d_.size();
-  std::vector<double> ref(static_cast<std::size_t>(n_samples) + horizon + 1, 0.0);
+  std::vector<double> ref(static_cast<std::size_t>(n_samples) + horizon, 0.0);
   if (!zmp_ref_m.empty()) {
     for (std::size_t k = 0; k < ref.size(); ++k) ref[k] = zmp_ref_m[std::min(k, zmp_ref_m.size() - 1)] - x0_m;
   }

@@ -99,7 +99,6 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   G_.resize(Ccand_.rows(), sc);
   keep_.resize(k_);
   elim_.resize(k_);
-  fcand_.resize(sc);
   fpos_.resize(sc);
   Hr_.resize(k_, k_);
   HkeG_.resize(k_, sc);
@@ -328,8 +327,8 @@ bool ContactSpace::eliminateConstraints() {
   }
   for (int i = 0; i < d_; ++i) elim_[i] = cand_[order[i]];
   for (int j = 0; j < nf; ++j) {
-    fcand_[j] = cand_[order[d_ + j]];
-    fpos_[j] = static_cast<int>(std::lower_bound(keep_.begin(), keep_.begin() + r, fcand_[j]) - keep_.begin());
+    const int free_joint = cand_[order[d_ + j]];
+    fpos_[j] = static_cast<int>(std::lower_bound(keep_.begin(), keep_.begin() + r, free_joint) - keep_.begin());
   }
   formReducedInertia();
   return true;
@@ -468,19 +467,11 @@ void ContactSpace::applyPhiRootTVector(const Eigen::Ref<const Eigen::VectorXd>& 
 }
 
 void ContactSpace::applyPhiRoot(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> Y) const {
-  for (Eigen::Index j = 0; j < X.cols(); ++j) {
-    Eigen::VectorXd y(k_ - d_);
-    applyPhiRootVector(X.col(j), y);
-    Y.col(j) = y;
-  }
+  for (Eigen::Index j = 0; j < X.cols(); ++j) applyPhiRootVector(X.col(j), Y.col(j));
 }
 
 void ContactSpace::applyPhiRootT(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> X) const {
-  for (Eigen::Index j = 0; j < Y.cols(); ++j) {
-    Eigen::VectorXd x(k_);
-    applyPhiRootTVector(Y.col(j), x);
-    X.col(j) = x;
-  }
+  for (Eigen::Index j = 0; j < Y.cols(); ++j) applyPhiRootTVector(Y.col(j), X.col(j));
 }
 
 void ContactSpace::applyPhiRootRight(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> YRt) const {

@@ -200,8 +200,8 @@ class ContactSpace {
   int ecand_ = 0;
   // The basis Q of null C: the r = k − d free joints (keep_, ascending; the first r entries) and
   // the d joints solved for (elim_, first d entries); q̇_e = G q̇_f, where f are the free
-  // candidates (fcand_, actuated indices) at positions fpos_ of keep_. G: d×(s_c − d).
-  std::vector<int> keep_, elim_, fcand_, fpos_;
+  // candidates, at positions fpos_ of keep_. G: d×(s_c − d).
+  std::vector<int> keep_, elim_, fpos_;
   using MatrixDS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxLegColumns>;
   // The transpose's shape (Cnᵀ on the candidates).
   using MatrixSD = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxContactRows>;
