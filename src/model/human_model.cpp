@@ -311,7 +311,7 @@ void writeHeaderAndFloor(std::ostream& x, Sex sex, const BodyDims& d) {
     << " kg; de Leva 1996 segments. x forward, y left, z up. -->\n"
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "  <option timestep=\"0.001\" gravity=\"0 0 -9.81\" integrator=\"Euler\"/>\n"
-    << "  <size njmax=\"2000\" nconmax=\"500\"/>\n"
+    << "  <size njmax=\"500\" nconmax=\"100\" nstack=\"1000000\"/>\n"
     << "  <visual><headlight ambient=\"0.4 0.4 0.4\" diffuse=\"0.6 0.6 0.6\"/></visual>\n"
     << "  <default>\n"
     << "    <geom contype=\"2\" conaffinity=\"0\" condim=\"3\" friction=\"1 0.005 0.0001\""

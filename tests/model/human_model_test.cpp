@@ -137,8 +137,30 @@ TEST(HumanModel, LoadsForAllSubjectsWithExpectedSizes) {
     EXPECT_EQ(l.m->jnt_bodyid[0], id(l.m.get(), mjOBJ_BODY, am::names::kPelvis));
     EXPECT_DOUBLE_EQ(l.m->opt.timestep, 0.001);
     EXPECT_EQ(l.m->opt.integrator, mjINT_EULER);
-    EXPECT_EQ(l.m->njmax, 2000);
-    EXPECT_EQ(l.m->nconmax, 500);
+    EXPECT_EQ(l.m->njmax, 500);
+    EXPECT_EQ(l.m->nconmax, 100);
+    EXPECT_EQ(l.m->nstack, 1000000);
+  }
+}
+
+// The model's memory sizes (an explicit stack: MuJoCo's default for njmax 500 would be tens of MB,
+// zeroed by every mj_makeData) hold a body that has fallen and lies on the floor, for each subject:
+// no contact or constraint overflow, and the stack used stays far inside its size (running out of
+// it is an mju_error, which throws here).
+TEST(HumanModel, MemorySizesHoldABodyLyingOnTheFloor) {
+  for (const auto& p : subjects()) {
+    auto l = load(p);
+    mjModel* m = l.m.get();
+    mjData* d = l.d.get();
+    mj_resetData(m, d);
+    for (int i = 0; i < 3000; ++i) mj_step(m, d);  // 3 s without torques: it falls and comes to rest
+    EXPECT_LT(d->qpos[2], 0.4) << "the pelvis should lie near the floor";
+    EXPECT_GT(d->maxuse_con, 8) << "more contacts than a standing body's";
+    EXPECT_EQ(d->warning[mjWARN_CONTACTFULL].number, 0);
+    EXPECT_EQ(d->warning[mjWARN_CNSTRFULL].number, 0);
+    EXPECT_LT(d->maxuse_con, m->nconmax / 2);
+    EXPECT_LT(d->maxuse_efc, m->njmax / 2);
+    EXPECT_LT(d->maxuse_stack, m->nstack / 10);
   }
 }
 
