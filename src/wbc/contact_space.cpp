@@ -40,6 +40,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
       k_(robot.nu()),
       c_(totalRows(contacts_)),
       fast_(!contacts_.empty() && contacts_[0].type == ContactType::Sole6),
+      rows_chosen_(contacts_.size() == 2 && contacts_[0].type == ContactType::Line5),
       Jc_(c_, n_),
       JcT_(n_, c_),
       X_(n_, c_),
@@ -78,6 +79,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   if (fast_) {
     d_ = c_ - 6;
   } else {
+    if (rows_chosen_) Jrest_.resize(c_ - 6, n_);
     Et_.resize(k_, 6);
     Nt_.resize(6, 6);
     JNt_.resize(n_, 6);
@@ -134,7 +136,8 @@ bool ContactSpace::compute() {
   qddDrift_.head(xrows_).noalias() += X * lambdaDrift_;
   robot_.solveAHalfTransposed(qddDrift_);
 
-  if (!(fast_ ? computeFastBase() : computeGeneralBase())) return false;
+  const bool base_ok = fast_ ? computeFastBase() : (rows_chosen_ && computeChosenRowsBase()) || computeGeneralBase();
+  if (!base_ok) return false;
   computeH();
   phi_rank_ = k_ - d_;
   if (d_ > 0 && !eliminateConstraints()) return false;
@@ -173,6 +176,39 @@ bool ContactSpace::computeFastBase() {
   Zint_.block(6, 0, d_, d_).setIdentity();
   // C = J_c2 T.
   reduce(Jc_.bottomRows(d_), C_);
+  return true;
+}
+
+bool ContactSpace::computeChosenRowsBase() {
+  // The first contact's rows and the second's normal force (its row kWrenchRowForceZ): J_s (6×n).
+  // A normal force away from the first edge's line holds the rotation about that line, which the
+  // edge leaves free. T = [B; I] with B = −J_s,base⁻¹ J_s,act on the legs' columns, C = J_r T for
+  // the d = c − 6 rows r left, and Z = [−J_s,base⁻ᵀ J_r,baseᵀ; I] (in those rows' places).
+  const int first = contactRows(contacts_[0].type), fz = offset_[1] + kWrenchRowForceZ;
+  J6_.topRows(first) = Jc_.topRows(first);
+  J6_.row(first) = Jc_.row(fz);
+  lu_base_.compute(J6_.leftCols<6>());
+  used_chosen_rows_ = lu_base_.rcond() >= kChosenRowsConditionMin;
+  if (!used_chosen_rows_) return false;
+  const int s = static_cast<int>(leg_.size());
+  for (int a = 0; a < s; ++a) {
+    const Eigen::Matrix<double, 6, 1> Jcol = J6_.col(6 + leg_[a]);
+    B_.col(a).noalias() = -lu_base_.solve(Jcol);
+  }
+  f_ = 0;
+  d_ = c_ - 6;
+  lu_base_t_.compute(J6_.leftCols<6>().transpose());
+  Zint_.leftCols(d_).setZero();
+  for (int j = 0, row = first; j < d_; ++j, ++row) {
+    if (row == fz) ++row;
+    Jrest_.row(j) = Jc_.row(row);
+    const Eigen::Matrix<double, 6, 1> Jb = Jc_.row(row).head<6>().transpose();
+    const Eigen::Matrix<double, 6, 1> z = -lu_base_t_.solve(Jb);
+    Zint_.col(j).head(first) = z.head(first);
+    Zint_(fz, j) = z[first];
+    Zint_(row, j) = 1.0;
+  }
+  reduce(Jrest_.topRows(d_), C_.topRows(d_));
   return true;
 }
 

@@ -70,6 +70,10 @@ inline constexpr int kMaxLegColumns = 16;
 //   Φ⁺ = P H P,  Ū = A⁻¹N_cᵀSᵀΦ⁺ = T P,  A⁻¹N_cᵀSᵀ = T Φ.
 // Fast path (first contact Sole6): B = −J_c1,base⁻¹ J_c1,act (6×k) is zero outside the s columns
 // of the first foot's leg and is stored and applied as those columns only; C = J_c2 T.
+// Chosen rows (first contact Line5, and a second contact): the same with the first contact's five
+// rows and the second's normal force in place of the first sole's six (the force holds the roll
+// about the edge), B on both legs' columns, C = J_r T for the rows r left and
+// Z = [−J_s,base⁻ᵀ J_r,baseᵀ; I]; the general path when those six rows are ill-conditioned.
 // General path (first contact Line5 or Point3): with J_b = J_c,base (c×6, rank r), its
 // pseudo-inverse J_b⁺, N_b (6×(6−r), its null space) and U⊥ (c×(c−r), its left null space),
 // B = B₀ − N_b F⁻¹ Eᵀ with B₀ = −J_b⁺J_c,act, F = N_bᵀA_bbN_b, E = (T₀ᵀ A)[N_b; 0] and
@@ -101,8 +105,9 @@ class ContactSpace {
   const std::vector<Contact>& contacts() const { return contacts_; }
   // First row of contact i.
   int rowOffset(int i) const { return offset_[i]; }
-  // True when the first contact is a Sole6 (sparse leg-column B).
-  bool fastPath() const { return fast_; }
+  // True when the last compute() solved the base from six rows of J_c by LU (a Sole6 first, or a
+  // Line5 and a second contact's normal force); false when it took the QR or SVD of J_c,base.
+  bool fastPath() const { return fast_ || used_chosen_rows_; }
 
   // Contact Jacobian J_c, W, c×n: per contact its rows (see wbc/contact.hpp).
   const Eigen::MatrixXd& Jc() const { return Jc_; }
@@ -156,6 +161,11 @@ class ContactSpace {
   // Fast path: B from the first contact's 6×6 base block, C = J_c2 T, Z from the rigid transport
   // of the second contact's wrench to the first. False if J_c1,base is near-singular.
   bool computeFastBase();
+  // Chosen rows (a Line5 first, and a second contact): B from the first contact's rows and the
+  // second's normal force, as the fast path from the first sole's six, C = J_r T from the rows left,
+  // and Z. False (the general path then runs) if those six rows' base block has a reciprocal
+  // condition below kChosenRowsConditionMin.
+  bool computeChosenRowsBase();
   // General path: B₀, Ñ, Ẽ, C and Z from a QR or the SVD of the stacked base block. False if F is
   // near-singular.
   bool computeGeneralBase();
@@ -180,6 +190,14 @@ class ContactSpace {
   std::vector<int> offset_;
   int n_, k_, c_;
   bool fast_;
+  // A Line5 first and a second contact: the chosen rows are tried before the general path, and
+  // whether the last compute() used them.
+  bool rows_chosen_, used_chosen_rows_ = false;
+  // Below this reciprocal condition (LU estimate) of the chosen rows' base block, the general path's
+  // QR is taken instead: the second contact lies too near the first edge's line (dimensionless).
+  static constexpr double kChosenRowsConditionMin = 1e-3;
+  // The rows of J_c the chosen rows leave (d×n).
+  Eigen::MatrixXd Jrest_;
   // J_c (c×n), J_cᵀ and X = D^(-1/2) L⁻ᵀ J_cᵀ (n×c; Λ_c⁻¹ = XᵀX), Λ_c⁻¹ (c×c, lower); J6: 6×n scratch.
   Eigen::MatrixXd Jc_, JcT_, X_, LcInv_, J6_;
   // Rows of X that can be non-zero: the base and every dof up to the contacts' legs' last.
@@ -232,6 +250,8 @@ class ContactSpace {
   Eigen::HouseholderQR<MatrixC6> qr_rows_{kMaxContactRows, 6};
   Eigen::JacobiSVD<MatrixC6, Eigen::ColPivHouseholderQRPreconditioner> svd_base_;
   Eigen::PartialPivLU<Matrix6d> lu_base_;
+  // Chosen rows: the LU of their base block's transpose (for Z).
+  Eigen::PartialPivLU<Matrix6d> lu_base_t_;
   // Cholesky factor of H_r (of H when d = 0).
   Eigen::LLT<Eigen::MatrixXd> llt_H_;
   mutable Eigen::VectorXd tmp_k_;
