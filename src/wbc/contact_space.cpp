@@ -55,7 +55,6 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
       tmp_n2_(n_),
       tmp_c_(c_),
       H_(k_, k_),
-      llt_H_(k_),
       tmp_k_(k_) {
   if (contacts_.empty() || contacts_.size() > 2) throw std::logic_error("ContactSpace: 1 or 2 contacts");
   for (const Contact& ct : contacts_) {
@@ -401,12 +400,16 @@ void ContactSpace::formReducedInertia() {
 }
 
 bool ContactSpace::factorReducedInertia() {
-  if (d_ == 0) {
-    llt_H_.compute(H_);
-  } else {
-    llt_H_.compute(Hr_.topLeftCorner(k_ - d_, k_ - d_));
-  }
-  return wellConditioned(llt_H_, conditionTolerance());
+  // In place in Hr_ with Eigen's own factorization (what Eigen::LLT::compute runs on its copy),
+  // without the copy and without the L1 norm that LLT::compute also takes for rcond estimates.
+  const int r = k_ - d_;
+  if (d_ == 0) Hr_.topLeftCorner(k_, k_) = H_;
+  auto L = Hr_.topLeftCorner(r, r);
+  if (Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(L) != -1) return false;
+  const auto d = L.diagonal();
+  if (!d.allFinite()) return false;
+  const double ratio = (d.minCoeff() / d.maxCoeff()) * (d.minCoeff() / d.maxCoeff());
+  return std::isfinite(ratio) && ratio >= conditionTolerance();
 }
 
 Eigen::MatrixXd ContactSpace::JbarcT() const {
@@ -480,20 +483,20 @@ void ContactSpace::applyPhiRootVector(const Eigen::Ref<const Eigen::VectorXd>& x
       y[fpos_[j]] += sum;
     }
   }
-  llt_H_.matrixL().solveInPlace(y);
+  factorL().solveInPlace(y);
 }
 
 void ContactSpace::applyPhiRootTVector(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x) const {
   // x = Q L⁻ᵀ y: z = L⁻ᵀ y on the free joints, G z on the ones solved for.
   if (d_ == 0) {
     x = y;
-    llt_H_.matrixU().solveInPlace(x);
+    factorU().solveInPlace(x);
     return;
   }
   const int r = k_ - d_, nf = static_cast<int>(cand_.size()) - d_;
   auto z = tmp_k_.head(r);
   z = y;
-  llt_H_.matrixU().solveInPlace(z);
+  factorU().solveInPlace(z);
   for (int a = 0; a < runs_; ++a) x.segment(runs_src_[a], runs_len_[a]) = z.segment(runs_dst_[a], runs_len_[a]);
   for (int e = 0; e < d_; ++e) {
     double sum = 0.0;
@@ -521,7 +524,7 @@ void ContactSpace::applyPhiRootRight(const Eigen::Ref<const Eigen::MatrixXd>& Y,
       for (int e = 0; e < d_; ++e) YRt.col(fpos_[j]) += G_(e, j) * Y.col(elim_[e]);
     }
   }
-  llt_H_.matrixU().solveInPlace<Eigen::OnTheRight>(YRt);
+  factorU().solveInPlace<Eigen::OnTheRight>(YRt);
 }
 
 void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {

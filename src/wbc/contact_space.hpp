@@ -234,7 +234,8 @@ class ContactSpace {
   // (actuated index) at runs_dst_[i] (reduced index).
   int runs_ = 0;
   std::vector<int> runs_src_, runs_dst_, runs_len_;
-  // H_r = QᵀHQ (r×r); scratch H(keep, e) (r×d) and H(keep, e) G (r×(s_c − d)).
+  // H_r = QᵀHQ (r×r; its lower triangle then holds L, below); scratch H(keep, e) (r×d) and
+  // H(keep, e) G (r×(s_c − d)).
   Eigen::MatrixXd Hr_, Hke_, HkeG_;
   // General path, base directions the contacts leave free (f of them): Ẽ (k×f, stored k×6) and
   // Ñ (6×f), and scratch for J_base Ñ in reduce() (n×6, taken in blocks of n rows).
@@ -252,8 +253,11 @@ class ContactSpace {
   Eigen::PartialPivLU<Matrix6d> lu_base_;
   // Chosen rows: the LU of their base block's transpose (for Z).
   Eigen::PartialPivLU<Matrix6d> lu_base_t_;
-  // Cholesky factor of H_r (of H when d = 0).
-  Eigen::LLT<Eigen::MatrixXd> llt_H_;
+  // L, the Cholesky factor of H_r = L Lᵀ (of H when d = 0), as a triangular view of Hr_'s lower
+  // triangle, where factorReducedInertia() leaves it (phiRank() × phiRank()).
+  auto factorL() const { return Hr_.topLeftCorner(phi_rank_, phi_rank_).triangularView<Eigen::Lower>(); }
+  // Lᵀ, the same storage read as an upper triangle.
+  auto factorU() const { return Hr_.topLeftCorner(phi_rank_, phi_rank_).transpose().triangularView<Eigen::Upper>(); }
   mutable Eigen::VectorXd tmp_k_;
   // Rows d of C (constraints left on q̈_a).
   int d_ = 0;
