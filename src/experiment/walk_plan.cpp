@@ -20,6 +20,9 @@ constexpr int kZmpCorrectionIterations = 2;
 // More would chase the one-sample CoP jump at each lift-off further (larger offsets there), and the
 // coarse dry run would then part from the tick-by-tick one by more than 3 mm at that jump.
 constexpr int kCartTableIterations = 4;
+// Offset of the probe plan that measures sample 1's sensitivity to sample 0's offset, m (the plan
+// is linear in the offsets, so any size gives it).
+constexpr double kSensitivityProbe_m = 1e-3;
 // Rolling feet take more passes: each correction is bounded, so they converge more slowly, and a
 // plan that only just fits the support polygon still falls at 1.2 m/s.
 constexpr int kRollingZmpCorrectionIterations = 8;
@@ -178,10 +181,22 @@ void shiftCartTableZmp(gait::GaitParams& gp, const gait::GaitPlan& plan, const s
   gait::GaitSample s;
   std::vector<Eigen::Vector2d> target(error.size());
   for (std::size_t k = 0; k < error.size(); ++k) target[k] = cartTableZmp(plan, k, s) - error[k];
+  if (error.size() < 2) return;
   for (int it = 0; it < kCartTableIterations; ++it) {
     const gait::GaitPlan trial(gp);
     for (std::size_t k = 1; k < error.size(); ++k) gp.zmp_offset[k] += target[k] - cartTableZmp(trial, k, s);
   }
+  // Sample 1's cart-table ZMP is the first jerk's, which sample 0's input sets most and which the
+  // later offsets move as the preview looks ahead: left to sample 1's own offset, the corrected
+  // plans started off their target by 3-10 mm. Sample 0's offset then takes sample 1 to its
+  // target in one step, with the sensitivity d(sample 1)/d(offset 0) (the same on both axes, and
+  // exact from one probe plan: the COM plan is linear in the offsets).
+  const gait::GaitPlan corrected(gp);
+  gait::GaitParams probe = gp;
+  probe.zmp_offset[0] += Eigen::Vector2d::Constant(kSensitivityProbe_m);
+  const Eigen::Vector2d at_first = cartTableZmp(corrected, 1, s);
+  const double sensitivity = (cartTableZmp(gait::GaitPlan(probe), 1, s) - at_first).x() / kSensitivityProbe_m;
+  gp.zmp_offset[0] += (target[1] - at_first) / sensitivity;
 }
 
 std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qpos0, const DryRunRig& rig,

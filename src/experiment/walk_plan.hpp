@@ -108,7 +108,8 @@ std::vector<Eigen::Vector2d> dryRun(const gait::GaitPlan& plan, const mjtNum* qp
 // through unchanged (it smooths what a jerk-limited COM cannot follow), so gp.zmp_offset (resized
 // to error's length by the caller) is solved for on the plan alone: a few Richardson iterations
 // offset += target − cart-table ZMP, each one GaitPlan built, none a dry run. Sample 0's cart-table
-// ZMP is the initial state's, which no offset moves, so its offset is left as it is.
+// ZMP is the initial state's, which no offset moves; its offset instead sets the first jerk and is
+// solved for sample 1's target (one more plan built, for the sensitivity).
 void shiftCartTableZmp(gait::GaitParams& gp, const gait::GaitPlan& plan, const std::vector<Eigen::Vector2d>& error);
 
 // Multibody ZMP correction: dry-runs (coarse) the controller along `first` from `qpos0` at rest, and

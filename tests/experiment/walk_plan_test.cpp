@@ -103,9 +103,29 @@ TEST(WalkPlan, CartTableShiftMovesTheCartTableZmpByTheError) {
   std::printf("cart-table ZMP missed by %.2f mm RMS (input moved), %.2f mm RMS (shifted)\n", 1e3 * miss_moved,
               1e3 * miss_shifted);
   EXPECT_LT(miss_shifted, 0.2 * miss_moved);
-  // Sample 0 is the initial state's: its offset is not touched.
-  const Eigen::Vector2d o0 = gp.zmp_offset.empty() ? Eigen::Vector2d::Zero() : gp.zmp_offset[0];
-  EXPECT_EQ(shifted.zmp_offset[0], o0);
+  // Sample 0's cart-table ZMP is the initial state's; its offset sets the first jerk, so that
+  // sample 1's moves by the error too, to 1 % of it (the error there is 2e-7 m: faded in).
+  const std::vector<Eigen::Vector2d> after = cartTableZmp(gait::GaitPlan(shifted), 2);
+  EXPECT_EQ(after[0], before[0]);
+  EXPECT_LT((after[1] - before[1] + error[1]).norm(), 0.01 * error[1].norm() + 1e-9);
+}
+
+// A plan starting with a step of error at sample 1 (what the first correction's later offsets ask
+// of the first jerk): sample 0's offset moves sample 1's cart-table ZMP by it.
+TEST(WalkPlan, CartTableShiftMovesTheFirstSample) {
+  const experiment::WalkSession session(preset("static"));
+  const gait::GaitPlan& plan = session.plan();
+  const gait::GaitParams& gp = plan.params();
+  const std::size_t n = static_cast<std::size_t>(plan.duration() / gp.plan_dt);
+  std::vector<Eigen::Vector2d> error(n, Eigen::Vector2d::Zero());
+  for (std::size_t k = 1; k < n; ++k) error[k] = Eigen::Vector2d(0.0, 0.005);
+  const std::vector<Eigen::Vector2d> before = cartTableZmp(plan, 2);
+  gait::GaitParams shifted = gp;
+  shifted.zmp_offset.resize(n, Eigen::Vector2d::Zero());
+  experiment::shiftCartTableZmp(shifted, plan, error);
+  const std::vector<Eigen::Vector2d> after = cartTableZmp(gait::GaitPlan(shifted), 2);
+  std::printf("sample 1 moved by %.3f mm of the asked -5 mm\n", 1e3 * (after[1] - before[1]).y());
+  EXPECT_LT((after[1] - before[1] + error[1]).norm(), 1e-4);
 }
 
 }  // namespace
