@@ -97,9 +97,18 @@ void RobotView::updateFromStep(const mjData* d) {
 }
 
 void RobotView::finishUpdate() {
-  // Body accelerations at q̈ = 0 (cacc), for the J̇q̇ queries; no contacts live in this data.
-  mju_zero(d_->qacc, m_->nv);
-  mj_rnePostConstraint(m_, d_);
+  // Body accelerations at q̈ = 0 (cacc), for the J̇q̇ queries: mj_rnePostConstraint's forward pass
+  // in its arithmetic, without the body forces it also forms (only the COM's bias would use them).
+  // cacc_b = cacc_parent + Σ_j cdof_dot_j q̇_j over body b's dofs; the world accelerates at −g.
+  mjtNum* cacc = d_->cacc;
+  mju_zero(cacc, 3);
+  mju_scl3(cacc + 3, m_->opt.gravity, -1.0);
+  for (int b = 1; b < m_->nbody; ++b) {
+    const int adr = m_->body_dofadr[b], num = m_->body_dofnum[b];
+    mjtNum tmp[6] = {0, 0, 0, 0, 0, 0};
+    if (num > 0) mju_mulMatTVec(tmp, d_->cdof_dot + 6 * adr, d_->qvel + adr, num, 6);
+    mju_add(cacc + 6 * b, cacc + 6 * m_->body_parentid[b], tmp, 6);
+  }
   // mj_fullM without its clearing of all n² entries: A's entries outside qM's sparsity (dof
   // pairs that are not ancestor and descendant) stay at the zero set in the constructor.
   // Symmetric, so row/column-major does not matter.
@@ -234,11 +243,16 @@ Eigen::Matrix<double, 6, 1> RobotView::bodyBiasAcceleration(int body_id) const {
 }
 
 Eigen::Vector3d RobotView::comBiasAcceleration() const {
-  // Σ_b m_b a_b (a_b: classical acceleration of body b's COM at q̈ = 0, world at −gravity) is the
-  // force part of the trees' cfrc_int, which mj_rnePostConstraint accumulated (no cfrc_ext here).
+  // Σ_b m_b a_b / M, a_b the classical acceleration of body b's COM c_b at q̈ = 0: from its
+  // spatial velocity [ω; v] and acceleration [α; a] about subtree_com of its tree's root o (cvel,
+  // cacc), a_b = a + α × r + ω × (v + ω × r), r = c_b − o. cacc holds the world's −g, removed here.
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int b = 1; b < m_->nbody; ++b) {
-    if (m_->body_parentid[b] == 0) sum += Eigen::Map<const Eigen::Vector3d>(d_->cfrc_int + 6 * b + 3);
+    const Eigen::Map<const Eigen::Vector3d> w(d_->cvel + 6 * b), v(d_->cvel + 6 * b + 3);
+    const Eigen::Map<const Eigen::Vector3d> alpha(d_->cacc + 6 * b), a(d_->cacc + 6 * b + 3);
+    const Eigen::Vector3d r = Eigen::Map<const Eigen::Vector3d>(d_->xipos + 3 * b) -
+                              Eigen::Map<const Eigen::Vector3d>(d_->subtree_com + 3 * m_->body_rootid[b]);
+    sum += m_->body_mass[b] * (a + alpha.cross(r) + w.cross(v + w.cross(r)));
   }
   return sum / total_mass_ + Eigen::Map<const Eigen::Vector3d>(m_->opt.gravity);
 }
