@@ -4,7 +4,8 @@
 // allocate. World frame W (MuJoCo's), SI units; n = model nv.
 // The workspace computes no contacts or constraints, so it is made from a private copy of the
 // model with no constraint capacity (njmax = nconmax = 0) and a small stack: the simulator's
-// njmax = 2000 would cost a 50 MB buffer cleared at construction. Physics fields are unchanged.
+// constraint buffers and stack (about 11 MB) would be allocated and cleared for nothing. Physics
+// fields are unchanged.
 #pragma once
 
 #include <mujoco/mujoco.h>
