@@ -124,7 +124,8 @@ TEST(StudyCommand, FallsAndFailedWalksAreRowsWithTheirReasons) {
 
 TEST(StudyCommand, AWalkPastTheTimeoutIsStoppedAndItsRowSaysSo) {
   const fs::path out = tempDir("timeout");
-  const auto r = study("--grid gait.step_length=0.25 --set gait.steps=4 --timeout 0.3 --no-figures --out " + out.string());
+  // 0.05 s: far below the 4-step walk's own (about 0.5 s wall, 0.1 s of it planning).
+  const auto r = study("--grid gait.step_length=0.25 --set gait.steps=4 --timeout 0.05 --no-figures --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json points = jsonOf(out / "study.json")["points"];
   ASSERT_EQ(points.size(), 1u);

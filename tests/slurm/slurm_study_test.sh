@@ -118,8 +118,9 @@ for point in on_local/points/*/; do
 done
 
 # Points past a time limit, two in one array task: recorded as timed out, alike on both backends.
-"${study[@]}" --timeout 0.5 --backend slurm --points-per-task 2 --out slurm_timeout || fail "timed-out study on Slurm exited $?"
-"${study[@]}" --timeout 0.5 --backend local --out local_timeout || fail "timed-out local study exited $?"
+# 0.05 s is far below a 4-step walk's planning alone (about 0.1 s; the whole walk about 0.4 s).
+"${study[@]}" --timeout 0.05 --backend slurm --points-per-task 2 --out slurm_timeout || fail "timed-out study on Slurm exited $?"
+"${study[@]}" --timeout 0.05 --backend local --out local_timeout || fail "timed-out local study exited $?"
 cmp slurm_timeout/study.csv local_timeout/study.csv || fail "the timed-out study.csv differs between the backends"
 [ "$(grep -c ',timed_out,' slurm_timeout/study.csv)" = 2 ] || fail "not 2 timed-out rows: $(cat slurm_timeout/study.csv)"
 
