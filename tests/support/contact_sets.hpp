@@ -18,8 +18,11 @@ namespace armswing::test {
 // The contact-set names the identity tests run over: the paper's flat soles (fast path), a line
 // or point contact alone (general path), and mixed pairs (fast and general paths).
 inline const std::vector<std::string> kPaperContactSets{"Double", "Left", "Right"};
-inline const std::vector<std::string> kAllContactSets{"Double",    "Left",     "Right",   "HeelLeft",  "ToeRight",
-                                                      "PointLeft", "HeelFlat", "ToeHeel", "PointFlat", "PointPoint"};
+// HeelHeel: both heel edges, nearly on one line (the feet side by side, perturbed): the chosen rows
+// at a reciprocal condition of 0.011 (ToeHeel: 0.071).
+inline const std::vector<std::string> kAllContactSets{"Double",    "Left",     "Right",     "HeelLeft",
+                                                      "ToeRight",  "PointLeft", "HeelFlat",  "ToeHeel",
+                                                      "HeelHeel",  "PointFlat", "PointPoint"};
 // The single-contact sets among them (one foot carries the body).
 inline const std::vector<std::string> kSingleContactSets{"Left", "Right", "HeelLeft", "ToeRight", "PointLeft"};
 
@@ -39,6 +42,7 @@ inline wbc::ContactSet contactSetNamed(const experiment::WalkFrames& f, const st
   if (name == "PointLeft") return {pointL, none};
   if (name == "HeelFlat") return {heelL, flatR};
   if (name == "ToeHeel") return {toeL, heelR};
+  if (name == "HeelHeel") return {heelL, heelR};
   if (name == "PointFlat") return {pointL, flatR};
   if (name == "PointPoint") return {pointToeL, pointR};
   throw std::invalid_argument("no test contact set '" + name + "'");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,15 +22,8 @@ using test::HumanFixture;
 
 class ContactSpaceOperators : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
-  HumanFixture f;
-  const mjModel* m = f.model.get();
-  robot::RobotView view(m);
-  view.update(f.data->qpos, f.data->qvel);
-  const experiment::WalkFrames frames = experiment::walkFrames(m);
-  std::array<int, 2> foot_of_contact{};
-  wbc::ContactSpace cs(view, wbc::contactsInRowOrder(test::contactSetNamed(frames, GetParam()), foot_of_contact));
-  ASSERT_TRUE(cs.compute());
+// Checks a computed contact space's operators against the dense definitions.
+void expectDenseDefinitions(const robot::RobotView& view, const wbc::ContactSpace& cs) {
   const int n = view.nv(), k = view.nu();
 
   // Dense reference.
@@ -106,6 +100,35 @@ TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
   Eigen::MatrixXd JstarT = JT.transpose();
   cs.project(JstarT);
   EXPECT_LT((JstarT.transpose() - J * Ubar).norm(), 1e-9 * (J * Ubar).norm());
+}
+
+TEST_P(ContactSpaceOperators, EqualDenseDefinitions) {
+  HumanFixture f;
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  view.update(f.data->qpos, f.data->qvel);
+  const experiment::WalkFrames frames = experiment::walkFrames(m);
+  std::array<int, 2> foot_of_contact{};
+  wbc::ContactSpace cs(view, wbc::contactsInRowOrder(test::contactSetNamed(frames, GetParam()), foot_of_contact));
+  ASSERT_TRUE(cs.compute());
+  expectDenseDefinitions(view, cs);
+}
+
+// Two heel edges on one line (standing symmetric, feet side by side): the second heel's normal
+// force cannot hold the roll about the first edge, so the chosen rows give way to the general
+// path's QR, and the operators still equal the dense definitions.
+TEST(ContactSpaceInvariants, HeelEdgesOnOneLineTakeTheGeneralPath) {
+  HumanFixture f(1, 0.0, 0.3);
+  const mjModel* m = f.model.get();
+  robot::RobotView view(m);
+  view.update(f.data->qpos, f.data->qvel);
+  const experiment::WalkFrames frames = experiment::walkFrames(m);
+  const Eigen::Vector3d d_W_heels = view.p_W_site(frames.heel_site[0]) - view.p_W_site(frames.heel_site[1]);
+  ASSERT_LT(std::hypot(d_W_heels.x(), d_W_heels.z()), 1e-9) << "the heels should lie on one lateral line";
+  wbc::ContactSpace cs(view, {{wbc::ContactType::Line5, frames.heel_site[0]}, {wbc::ContactType::Line5, frames.heel_site[1]}});
+  ASSERT_TRUE(cs.compute());
+  EXPECT_FALSE(cs.fastPath());
+  expectDenseDefinitions(view, cs);
 }
 
 // A contact set of other than one or two contacts, or with a None contact, is a programming error

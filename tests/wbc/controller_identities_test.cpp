@@ -107,7 +107,8 @@ TEST_P(Identities, ContactDynamicsEqualKktSolve) {
   // Φ has rank k − d, d = c − rank J_c,base: the constraints left on the actuated joints.
   const int base_rank = static_cast<int>(Eigen::FullPivLU<Eigen::MatrixXd>(cs.Jc().leftCols(6)).rank());
   EXPECT_EQ(cs.phiRank(), rig.view.nu() - (cs.rows() - base_rank));
-  // The base from six rows by LU: a sole first, or an edge and a second contact's normal force.
+  // The base from six rows by LU: a sole first, or an edge and a second contact's normal force
+  // (off the edge's line, as in every set here; ContactSpaceInvariants has the aligned heels).
   const wbc::ContactType first = cs.contacts()[0].type;
   EXPECT_EQ(cs.fastPath(), first == wbc::ContactType::Sole6 || (first == wbc::ContactType::Line5 && cs.contacts().size() == 2));
 }
