@@ -406,10 +406,7 @@ bool ContactSpace::factorReducedInertia() {
   if (d_ == 0) Hr_.topLeftCorner(k_, k_) = H_;
   auto L = Hr_.topLeftCorner(r, r);
   if (Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(L) != -1) return false;
-  const auto d = L.diagonal();
-  if (!d.allFinite()) return false;
-  const double ratio = (d.minCoeff() / d.maxCoeff()) * (d.minCoeff() / d.maxCoeff());
-  return std::isfinite(ratio) && ratio >= conditionTolerance();
+  return choleskyPivotRatioOfDiagonal(L.diagonal()) >= conditionTolerance();
 }
 
 Eigen::MatrixXd ContactSpace::JbarcT() const {

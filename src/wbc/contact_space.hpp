@@ -23,14 +23,18 @@ namespace armswing::wbc {
 // pivots are L_ii². They lie inside the eigenvalue range, so the ratio is at least the matrix's
 // reciprocal condition number, but without pivoting it can miss a near-singular matrix by many
 // orders of magnitude (when the weak direction loads mostly on early rows).
-template <typename MatrixType, int UpLo>
-double choleskyPivotRatio(const Eigen::LLT<MatrixType, UpLo>& llt) {
-  const auto d = llt.matrixLLT().diagonal();
+// The same from the factor's diagonal L_ii alone (a factorization that succeeded).
+template <typename Diagonal>
+double choleskyPivotRatioOfDiagonal(const Diagonal& d) {
   // (Eigen's LLT lets a NaN pivot through with Success, and minCoeff may skip NaNs.)
-  if (llt.info() != Eigen::Success || !d.allFinite()) return 0.0;
+  if (!d.allFinite()) return 0.0;
   const double lo = d.minCoeff(), hi = d.maxCoeff();
   const double ratio = (lo / hi) * (lo / hi);
   return std::isfinite(ratio) ? ratio : 0.0;
+}
+template <typename MatrixType, int UpLo>
+double choleskyPivotRatio(const Eigen::LLT<MatrixType, UpLo>& llt) {
+  return llt.info() == Eigen::Success ? choleskyPivotRatioOfDiagonal(llt.matrixLLT().diagonal()) : 0.0;
 }
 
 // The same for Cholesky with diagonal pivoting (LDLT, pivots D_ii; a pivot ≤ 0 counts as zero):
