@@ -2,7 +2,7 @@
 #
 # Walks 20 steps at 0.8-1.5 m/s today with the moment free (a 1.75 m, 73 kg body; also 1.95 m /
 # 100 kg at 1.0 and 1.5 m/s, and a 1.55 m / 50 kg female at 1.0 m/s); 1.7 m/s, and the female at
-# 1.5 m/s, fall in the first steps, the feet slipping in yaw. The preset keeps 1.0 m/s, not yet a
+# 1.5 m/s, fall in the first steps, a foot rolling onto its corners. The preset keeps 1.0 m/s, not yet a
 # person's preferred 1.3 (docs/human_gait.md).
 #
 #   gait.speed 1.0 m/s      step length and half period from the human stride time (Grieve 1968,
