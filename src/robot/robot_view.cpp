@@ -124,6 +124,7 @@ void RobotView::finishUpdate() {
   qvel_ = Eigen::Map<const Eigen::VectorXd>(d_->qvel, m_->nv);
   jac_site_ = -1;
   com_jac_valid_ = false;
+  com_bias_valid_ = false;
   bias_objtype_ = bias_objid_ = -1;
 }
 
@@ -246,6 +247,8 @@ Eigen::Vector3d RobotView::comBiasAcceleration() const {
   // Σ_b m_b a_b / M, a_b the classical acceleration of body b's COM c_b at q̈ = 0: from its
   // spatial velocity [ω; v] and acceleration [α; a] about subtree_com of its tree's root o (cvel,
   // cacc), a_b = a + α × r + ω × (v + ω × r), r = c_b − o. cacc holds the world's −g, removed here.
+  // Formed once per update (com_x and com_y each ask).
+  if (com_bias_valid_) return com_bias_;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int b = 1; b < m_->nbody; ++b) {
     const Eigen::Map<const Eigen::Vector3d> w(d_->cvel + 6 * b), v(d_->cvel + 6 * b + 3);
@@ -254,7 +257,9 @@ Eigen::Vector3d RobotView::comBiasAcceleration() const {
                               Eigen::Map<const Eigen::Vector3d>(d_->subtree_com + 3 * m_->body_rootid[b]);
     sum += m_->body_mass[b] * (a + alpha.cross(r) + w.cross(v + w.cross(r)));
   }
-  return sum / total_mass_ + Eigen::Map<const Eigen::Vector3d>(m_->opt.gravity);
+  com_bias_ = sum / total_mass_ + Eigen::Map<const Eigen::Vector3d>(m_->opt.gravity);
+  com_bias_valid_ = true;
+  return com_bias_;
 }
 
 Eigen::Vector3d RobotView::p_W_site(int site_id) const {

@@ -121,6 +121,9 @@ class RobotView {
   // The whole-body COM Jacobian (3×n, W) once formed since the last update (com_x and com_y ask).
   mutable Eigen::Matrix<double, 3, Eigen::Dynamic> com_jac_;
   mutable bool com_jac_valid_ = false;
+  // The COM's J̇q̇ (W, m/s²) once formed since the last update.
+  mutable Eigen::Vector3d com_bias_;
+  mutable bool com_bias_valid_ = false;
   // The last objectBiasAcceleration's object (type, id; −1: none) and result, [lin; ang], W.
   mutable int bias_objtype_ = -1, bias_objid_ = -1;
   mutable Eigen::Matrix<double, 6, 1> bias_acc_;

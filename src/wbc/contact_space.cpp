@@ -145,14 +145,9 @@ bool ContactSpace::compute() {
 
 bool ContactSpace::computeFastBase() {
   // T = [B; I] with B = −J_c1,base⁻¹ J_c1,act, on the leg columns.
-  const int s = static_cast<int>(leg_.size());
   lu_base_.compute(Jc_.topLeftCorner<6, 6>());
   if (!(lu_base_.rcond() >= conditionTolerance())) return false;
-  // Column by column: a 6-vector solve is unrolled, a 6×s one takes Eigen's blocked matrix solve.
-  for (int a = 0; a < s; ++a) {
-    const Eigen::Matrix<double, 6, 1> Jcol = Jc_.col(6 + leg_[a]).head<6>();
-    B_.col(a).noalias() = -lu_base_.solve(Jcol);
-  }
+  solveBaseOnLegs(Jc_.topRows<6>());
   if (d_ == 0) return true;
   // Internal wrenches: the second contact's rows y are free; the first contact carries the
   // opposite of their wrench, moved rigidly to its site: [−f; −m − (p2 − p1) × f].
@@ -178,6 +173,14 @@ bool ContactSpace::computeFastBase() {
   return true;
 }
 
+void ContactSpace::solveBaseOnLegs(const Eigen::Ref<const Eigen::MatrixXd>& J_s) {
+  // Column by column: a 6-vector solve is unrolled, a 6×s one takes Eigen's blocked matrix solve.
+  for (size_t a = 0; a < leg_.size(); ++a) {
+    const Eigen::Matrix<double, 6, 1> Jcol = J_s.col(6 + leg_[a]);
+    B_.col(a).noalias() = -lu_base_.solve(Jcol);
+  }
+}
+
 bool ContactSpace::computeChosenRowsBase() {
   // The first contact's rows and the second's normal force (its row kWrenchRowForceZ): J_s (6×n).
   // A normal force away from the first edge's line holds the rotation about that line, which the
@@ -189,11 +192,7 @@ bool ContactSpace::computeChosenRowsBase() {
   lu_base_.compute(J6_.leftCols<6>());
   used_chosen_rows_ = lu_base_.rcond() >= kChosenRowsConditionMin;
   if (!used_chosen_rows_) return false;
-  const int s = static_cast<int>(leg_.size());
-  for (int a = 0; a < s; ++a) {
-    const Eigen::Matrix<double, 6, 1> Jcol = J6_.col(6 + leg_[a]);
-    B_.col(a).noalias() = -lu_base_.solve(Jcol);
-  }
+  solveBaseOnLegs(J6_);
   f_ = 0;
   d_ = c_ - 6;
   lu_base_t_.compute(J6_.leftCols<6>().transpose());

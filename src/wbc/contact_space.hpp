@@ -165,6 +165,9 @@ class ContactSpace {
   // Fast path: B from the first contact's 6×6 base block, C = J_c2 T, Z from the rigid transport
   // of the second contact's wrench to the first. False if J_c1,base is near-singular.
   bool computeFastBase();
+  // B = −J_s,base⁻¹ J_s,act on the legs' columns, for six rows J_s (6×n) whose base block lu_base_
+  // holds factored.
+  void solveBaseOnLegs(const Eigen::Ref<const Eigen::MatrixXd>& J_s);
   // Chosen rows (a Line5 first, and a second contact): B from the first contact's rows and the
   // second's normal force, as the fast path from the first sole's six, C = J_r T from the rows left,
   // and Z. False (the general path then runs) if those six rows' base block has a reciprocal
