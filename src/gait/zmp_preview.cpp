@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -72,15 +73,60 @@ ZmpPreview::ZmpPreview(double com_height_m, double gravity_mps2, double dt_s, in
 
   // Preview gains: Gd(1) = -Gi, X(1) = -Ac^T P I, Gd(j) = Bt^T X(j-1) / s, X(j) = Ac^T X(j-1).
   g_d_.assign(static_cast<std::size_t>(preview_samples), 0.0);
-  Eigen::Vector4d x = -a_c.transpose() * p * Eigen::Vector4d::UnitX();
+  a_c_t_ = a_c.transpose();
+  b_t_over_s_ = b_t.transpose() / s;
+  x_first_ = -a_c_t_ * p * Eigen::Vector4d::UnitX();
+  Eigen::Vector4d x = x_first_;
   for (int j = 0; j < preview_samples; ++j) {
     if (j == 0) {
       g_d_[0] = -g_i_;
     } else {
       g_d_[static_cast<std::size_t>(j)] = b_t.dot(x) / s;
-      x = (a_c.transpose() * x).eval();
+      x = (a_c_t_ * x).eval();
     }
   }
+  x_last_ = x;
+}
+
+std::vector<double> ZmpPreview::previewSums(const std::vector<double>& ref, int n_samples) const {
+  // sum(k) = −Gi ref(k+1) + Btᵀ w(k)/s, w(k) = Σ_{j=1}^{N−1} (Acᵀ)^(j−1) X(1) ref(k+1+j), and
+  // w(k) = X(1) ref(k+2) + Acᵀ w(k+1) − (Acᵀ)^(N−1) X(1) ref(k+1+N): the last sample's w directly,
+  // then backwards (Acᵀ is stable, so rounding decays).
+  const int horizon = static_cast<int>(g_d_.size());
+  std::vector<double> sums(static_cast<std::size_t>(std::max(n_samples, 0)), 0.0);
+  if (n_samples <= 0 || horizon == 0) return sums;
+  if (ref.size() < static_cast<std::size_t>(n_samples + horizon)) {
+    throw std::invalid_argument("ZmpPreview::previewSums: the reference has " + std::to_string(ref.size()) +
+                                " samples; it needs n_samples + preview_samples = " +
+                                std::to_string(n_samples + horizon));
+  }
+  Eigen::Vector4d w = Eigen::Vector4d::Zero();
+  if (horizon >= 2) {
+    Eigen::Vector4d x = x_first_;
+    for (int j = 1; j < horizon; ++j) {
+      w += x * ref[static_cast<std::size_t>(n_samples + j)];
+      x = (a_c_t_ * x).eval();
+    }
+  }
+  // The nearest nonzero reference sample after k: a window of zeros sums to exactly zero (as the
+  // direct sum does; nothing moves before a step enters the preview), and the recursion restarts there.
+  int nearest_nonzero = std::numeric_limits<int>::max();
+  for (int i = n_samples + horizon - 1; i > n_samples; --i) {
+    if (ref[static_cast<std::size_t>(i)] != 0.0) nearest_nonzero = i;
+  }
+  for (int k = n_samples - 1; k >= 0; --k) {
+    if (ref[static_cast<std::size_t>(k + 1)] != 0.0) nearest_nonzero = k + 1;
+    if (nearest_nonzero > k + horizon) {
+      w.setZero();
+      continue;
+    }
+    if (k < n_samples - 1 && horizon >= 2) {
+      w = (x_first_ * ref[static_cast<std::size_t>(k + 2)] + a_c_t_ * w -
+           x_last_ * ref[static_cast<std::size_t>(k + 1 + horizon)]).eval();
+    }
+    sums[static_cast<std::size_t>(k)] = -g_i_ * ref[static_cast<std::size_t>(k + 1)] + b_t_over_s_ * w;
+  }
+  return sums;
 }
 
 std::vector<Eigen::Vector3d> ZmpPreview::run(double x0_m, const std::vector<double>& zmp_ref_m,
@@ -95,16 +141,13 @@ std::vector<Eigen::Vector3d> ZmpPreview::run(double x0_m, const std::vector<doub
   if (!zmp_ref_m.empty()) {
     for (std::size_t k = 0; k < ref.size(); ++k) ref[k] = zmp_ref_m[std::min(k, zmp_ref_m.size() - 1)] - x0_m;
   }
+  const std::vector<double> preview = previewSums(ref, n_samples);
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
   double error_sum = 0.0;
   for (long k = 0; k < n_samples; ++k) {
     states.push_back(x + Eigen::Vector3d(x0_m, 0.0, 0.0));
     error_sum += (c_ * x)(0) - ref[static_cast<std::size_t>(k)];
-    // The preview sum in the order j = 0, 1, …, as before (the same rounding).
-    const double* ahead = ref.data() + k + 1;
-    double preview = 0.0;
-    for (std::size_t j = 0; j < horizon; ++j) preview += g_d_[j] * ahead[j];
-    const double jerk = -g_i_ * error_sum - (g_x_ * x)(0) - preview;
+    const double jerk = -g_i_ * error_sum - (g_x_ * x)(0) - preview[static_cast<std::size_t>(k)];
     x = (a_ * x + b_ * jerk).eval();
   }
   return states;

@@ -31,6 +31,10 @@ class ZmpPreview {
 
   // Preview gains on the future reference, j = 1..preview_samples (stored from index 0).
   const std::vector<double>& previewGains() const noexcept { return g_d_; }
+  // The preview sum Σ_j Gd(j) ref(k+j) for every k < n_samples (m/s³), from `ref` (m, sample k at
+  // index k, at least n_samples + preview_samples long). Gd(j) = Btᵀ(Acᵀ)^(j−2)X(1)/s for j ≥ 2, so
+  // the sum is a backward recursion on a 4-vector: O(n) rather than O(n · preview_samples).
+  std::vector<double> previewSums(const std::vector<double>& ref, int n_samples) const;
 
   // Discrete state transition and input matrix for one period.
   const Eigen::Matrix3d& A() const noexcept { return a_; }
@@ -51,6 +55,11 @@ class ZmpPreview {
   double g_i_ = 0.0;
   Eigen::RowVector3d g_x_;
   std::vector<double> g_d_;
+  // The recursion's terms: Acᵀ (closed-loop transition, transposed), X(1) and X(N) = (Acᵀ)^(N−2) X(1)
+  // of the preview gains, and Btᵀ/s, which maps a sum of them to the jerk's preview term.
+  Eigen::Matrix4d a_c_t_;
+  Eigen::Vector4d x_first_, x_last_;
+  Eigen::RowVector4d b_t_over_s_;
   // Riccati iterations it took to converge.
   int riccati_iterations_ = 0;
 };

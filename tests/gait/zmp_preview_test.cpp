@@ -1,8 +1,10 @@
-// ZmpPreview: gains, step response, rest at an offset start, padding and argument checks.
+// ZmpPreview: gains, step response, rest at an offset start, padding, the recursive preview sum and
+// argument checks.
 #include "gait/zmp_preview.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -82,6 +84,35 @@ TEST(ZmpPreview, ShortReferenceIsPaddedWithItsLastValue) {
   const auto b = preview.run(0.0, long_ref_m, 2400);
   for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << k;
   EXPECT_NEAR(a.back()(0), 0.2, 1e-5);
+}
+
+// The recursive preview sum against the gains' direct sum Σ_j Gd(j) ref(k+j), on a walk-like
+// reference (steps of 0.3 m with a sway), for preview horizons of 0, 1, 2 and 320 samples.
+TEST(ZmpPreview, RecursivePreviewSumEqualsTheDirectSum) {
+  for (int horizon : {0, 1, 2, kPreviewSamples}) {
+    const ZmpPreview preview(kComHeight_m, kGravity_mps2, kDt_s, horizon);
+    const int n = 1500;
+    std::vector<double> ref_m(static_cast<std::size_t>(n + horizon));
+    for (std::size_t k = 0; k < ref_m.size(); ++k)
+      ref_m[k] = 0.3 * std::floor(static_cast<double>(k) / 100.0) + 0.05 * std::sin(0.03 * static_cast<double>(k));
+    const std::vector<double> sums = preview.previewSums(ref_m, n);
+    ASSERT_EQ(sums.size(), static_cast<std::size_t>(n));
+    const std::vector<double>& g_d = preview.previewGains();
+    double largest = 0.0;
+    for (int k = 0; k < n; ++k) {
+      double direct = 0.0;
+      for (int j = 0; j < horizon; ++j) {
+        direct += g_d[static_cast<std::size_t>(j)] * ref_m[static_cast<std::size_t>(k + 1 + j)];
+      }
+      largest = std::max(largest, std::abs(direct));
+      EXPECT_NEAR(sums[static_cast<std::size_t>(k)], direct, 1e-9 * (1.0 + std::abs(direct))) << "horizon " << horizon << ", k " << k;
+    }
+    if (horizon > 0) {
+      EXPECT_GT(largest, 1.0) << "a sum that vanishes would test nothing";
+    }
+  }
+  const ZmpPreview preview(kComHeight_m, kGravity_mps2, kDt_s, kPreviewSamples);
+  EXPECT_THROW(preview.previewSums(std::vector<double>(10 + kPreviewSamples - 1, 0.0), 10), std::invalid_argument);
 }
 
 TEST(ZmpPreview, RejectsBadArguments) {
