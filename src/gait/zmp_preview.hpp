@@ -55,7 +55,7 @@ class ZmpPreview {
   double g_i_ = 0.0;
   Eigen::RowVector3d g_x_;
   std::vector<double> g_d_;
-  // The recursion's terms: Acᵀ (closed-loop transition, transposed), X(1) and X(N) = (Acᵀ)^(N−2) X(1)
+  // The recursion's terms: Acᵀ (closed-loop transition, transposed), X(1) and X(N) = (Acᵀ)^(N−1) X(1)
   // of the preview gains, and Btᵀ/s, which maps a sum of them to the jerk's preview term.
   Eigen::Matrix4d a_c_t_;
   Eigen::Vector4d x_first_, x_last_;
