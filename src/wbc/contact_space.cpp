@@ -54,7 +54,6 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
       tmp_n_(n_),
       tmp_n2_(n_),
       tmp_c_(c_),
-      H_(k_, k_),
       tmp_k_(k_) {
   if (contacts_.empty() || contacts_.size() > 2) throw std::logic_error("ContactSpace: 1 or 2 contacts");
   for (const Contact& ct : contacts_) {
@@ -68,9 +67,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   const mjModel* m = robot.model();
   for (size_t i = 0; i < (fast_ ? 1 : contacts_.size()); ++i) appendLegColumns(m, contacts_[i].site, leg_);
   // The columns C may fill: every contact's leg (fast path: B₀'s leg and the second contact's).
-  // The last contact's leg first (the joints C is solved for are chosen among them), then the other.
   appendLegColumns(m, contacts_.back().site, cand_);
-  ecand_ = static_cast<int>(cand_.size());
   if (contacts_.size() == 2) appendLegColumns(m, contacts_[0].site, cand_);
   if (static_cast<int>(cand_.size()) > kMaxLegColumns) throw std::logic_error("ContactSpace: legs with too many joints");
   xrows_ = 6;
@@ -86,27 +83,13 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   const int s = static_cast<int>(leg_.size());
   B_.resize(6, s);
   Jleg_.resize(c_, s);
-  AbbB_.resize(6, s);
-  AabB_.resize(k_, s);
-  BtAbbB_.resize(s, s);
   // C and W have at most c rows / columns (fast path: exactly d = c − 6).
   const int d_max = fast_ ? d_ : c_;
   C_.setZero(d_max, k_);  // the general path writes C on the legs' columns only
   CnT_.setZero(k_, d_max);
   Zint_.resize(c_, d_max);
   Zint_.setZero();
-  const int sc = static_cast<int>(cand_.size());
-  Ccand_.resize(std::min(d_max, kMaxContactRows), sc);
-  G_.resize(Ccand_.rows(), sc);
-  keep_.resize(k_);
-  elim_.resize(k_);
-  fpos_.resize(sc);
-  Hr_.resize(k_, k_);
-  HkeG_.resize(k_, sc);
-  Hke_.resize(k_, std::min(d_max, kMaxContactRows));
-  runs_src_.resize(k_);
-  runs_dst_.resize(k_);
-  runs_len_.resize(k_);
+  Ccand_.resize(std::min(d_max, kMaxContactRows), static_cast<int>(cand_.size()));
 }
 
 bool ContactSpace::compute() {
@@ -137,10 +120,8 @@ bool ContactSpace::compute() {
 
   const bool base_ok = fast_ ? computeFastBase() : (rows_chosen_ && computeChosenRowsBase()) || computeGeneralBase();
   if (!base_ok) return false;
-  computeH();
   phi_rank_ = k_ - d_;
-  if (d_ > 0 && !eliminateConstraints()) return false;
-  return factorReducedInertia();
+  return d_ == 0 || orthonormalizeConstraints();
 }
 
 bool ContactSpace::computeFastBase() {
@@ -280,132 +261,26 @@ bool ContactSpace::computeGeneralBase() {
   if (d_ == 0) return true;
   // C = U⊥ᵀ J_c,act, on the legs' columns (J_c,act is zero elsewhere, and so C stays); Z = U⊥.
   const auto U = left.rightCols(d_);
-  MatrixDS Cleg(d_, s);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxLegColumns> Cleg(d_, s);
   Cleg.noalias() = U.transpose() * Jleg_;
   for (int a = 0; a < s; ++a) C_.col(leg_[a]).head(d_) = Cleg.col(a);
   Zint_.leftCols(d_) = U;
   return true;
 }
 
-void ContactSpace::computeH() {
-  // H₀ = T₀ᵀAT₀ = A_aa + A_ab B₀ + B₀ᵀ A_ba + B₀ᵀ A_bb B₀, A_aa changed on the leg rows and columns
-  // only; then H = H₀ − Ẽ Ẽᵀ where the contacts leave base directions free (general path).
-  const int s = static_cast<int>(leg_.size());
-  const Eigen::MatrixXd& A = robot_.A();
-  H_ = A.bottomRightCorner(k_, k_);
-  AabB_.noalias() = A.bottomLeftCorner(k_, 6) * B_;
-  AbbB_.noalias() = A.topLeftCorner<6, 6>() * B_;
-  BtAbbB_.noalias() = B_.transpose() * AbbB_;
-  for (int a = 0; a < s; ++a) {
-    H_.col(leg_[a]) += AabB_.col(a);
-    H_.row(leg_[a]) += AabB_.col(a).transpose();
-    for (int b = 0; b < s; ++b) H_(leg_[a], leg_[b]) += BtAbbB_(a, b);
-  }
-  // One outer product per free direction: each is exactly symmetric, so H stays so.
-  for (int l = 0; l < f_; ++l) H_.noalias() -= Et_.col(l) * Et_.col(l).transpose();
-}
-
-bool ContactSpace::eliminateConstraints() {
+bool ContactSpace::orthonormalizeConstraints() {
   // C on the legs' columns (zero elsewhere): C Cᵀ = L_C L_Cᵀ and Cnᵀ = Cᵀ L_C⁻ᵀ (P = I − Cnᵀ Cn).
-  // The d joints e solved for: the last contact's leg when it has d joints, else the first d pivots
-  // of a column-pivoted QR of C on that leg (found as those of an LDLT of its Gram matrix); C_e q̇_e + C_f q̇_f = 0 ⇒ q̇_e = G q̇_f, G = −C_e⁻¹C_f.
-  const double tol = conditionTolerance();
-  const int sc = static_cast<int>(cand_.size()), nf = sc - d_, r = k_ - d_;
+  const int sc = static_cast<int>(cand_.size());
   auto Cc = Ccand_.topRows(d_);
   for (int i = 0; i < sc; ++i) Cc.col(i) = C_.col(cand_[i]).head(d_);
   MatrixCC M(d_, d_);
   M.noalias() = Cc * Cc.transpose();
   const Eigen::LLT<MatrixCC> llt_C(M);
-  if (!wellConditioned(llt_C, tol)) return false;
-  MatrixSD CnT = Cc.transpose();
+  if (!wellConditioned(llt_C, conditionTolerance())) return false;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxContactRows> CnT = Cc.transpose();
   llt_C.matrixU().solveInPlace<Eigen::OnTheRight>(CnT);
   for (int i = 0; i < sc; ++i) CnT_.row(cand_[i]).head(d_) = CnT.row(i);
-  // order[0, d): e; order[d, sc): f (as positions in cand_).
-  std::array<int, kMaxLegColumns> order;
-  for (int i = 0; i < sc; ++i) order[i] = i;
-  if (d_ < ecand_) {
-    // The pivots of Cholesky with diagonal pivoting (LDLT) of C_legᵀC_leg: a column-pivoted QR's.
-    MatrixSS gram(ecand_, ecand_);
-    gram.noalias() = Cc.leftCols(ecand_).transpose() * Cc.leftCols(ecand_);
-    ldlt_leg_.compute(gram);
-    const auto& swaps = ldlt_leg_.transpositionsP();
-    for (int i = 0; i < ecand_; ++i) std::swap(order[i], order[swaps.coeff(i)]);
-  } else if (d_ > ecand_) {
-    return false;
-  }
-  MatrixCC Ce(d_, d_);
-  MatrixDS Cf(d_, nf);
-  for (int i = 0; i < d_; ++i) Ce.col(i) = Cc.col(order[i]);
-  for (int j = 0; j < nf; ++j) Cf.col(j) = Cc.col(order[d_ + j]);
-  lu_C_.compute(Ce);
-  const auto u = lu_C_.matrixLU().diagonal().cwiseAbs();
-  if (!(u.minCoeff() >= tol * u.maxCoeff())) return false;
-  // Column by column (vector solves; the d×nf matrix solve is Eigen's blocked one).
-  auto G = G_.topLeftCorner(d_, nf);
-  for (int j = 0; j < nf; ++j) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> Cfj = Cf.col(j);
-    G.col(j).noalias() = -lu_C_.solve(Cfj);
-  }
-  // The free joints in ascending order (as runs of consecutive joints), and where the free
-  // candidates sit among them.
-  std::fill(elim_.begin(), elim_.end(), 0);
-  for (int i = 0; i < d_; ++i) elim_[cand_[order[i]]] = 1;
-  runs_ = 0;
-  for (int a = 0, i = 0; a < k_; ++a) {
-    if (elim_[a]) continue;
-    if (runs_ == 0 || runs_src_[runs_ - 1] + runs_len_[runs_ - 1] != a) {
-      runs_src_[runs_] = a, runs_dst_[runs_] = i, runs_len_[runs_] = 0, ++runs_;
-    }
-    ++runs_len_[runs_ - 1];
-    keep_[i++] = a;
-  }
-  for (int i = 0; i < d_; ++i) elim_[i] = cand_[order[i]];
-  for (int j = 0; j < nf; ++j) {
-    const int free_joint = cand_[order[d_ + j]];
-    fpos_[j] = static_cast<int>(std::lower_bound(keep_.begin(), keep_.begin() + r, free_joint) - keep_.begin());
-  }
-  formReducedInertia();
   return true;
-}
-
-void ContactSpace::formReducedInertia() {
-  // H_r = H_kk + H_ke G̃ + G̃ᵀ H_ek + G̃ᵀ H_ee G̃, G̃ = G on the free candidates' positions.
-  const int nf = static_cast<int>(cand_.size()) - d_, r = k_ - d_;
-  const auto G = G_.topLeftCorner(d_, nf);
-  auto Hr = Hr_.topLeftCorner(r, r);
-  auto Hke = Hke_.topLeftCorner(r, d_);
-  for (int a = 0; a < runs_; ++a) {
-    for (int b = 0; b < runs_; ++b) {
-      Hr.block(runs_dst_[a], runs_dst_[b], runs_len_[a], runs_len_[b]) =
-          H_.block(runs_src_[a], runs_src_[b], runs_len_[a], runs_len_[b]);
-    }
-    for (int e = 0; e < d_; ++e) Hke.col(e).segment(runs_dst_[a], runs_len_[a]) = H_.col(elim_[e]).segment(runs_src_[a], runs_len_[a]);
-  }
-  auto HkeG = HkeG_.topLeftCorner(r, nf);
-  HkeG.noalias() = Hke * G;
-  MatrixCC Hee(d_, d_);
-  for (int e = 0; e < d_; ++e) {
-    for (int l = 0; l < d_; ++l) Hee(l, e) = H_(elim_[l], elim_[e]);
-  }
-  MatrixDS HeeG(d_, nf);
-  HeeG.noalias() = Hee * G;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxLegColumns> GtHeeG(nf, nf);
-  GtHeeG.noalias() = G.transpose() * HeeG;
-  for (int j = 0; j < nf; ++j) {
-    Hr.col(fpos_[j]) += HkeG.col(j);
-    Hr.row(fpos_[j]) += HkeG.col(j).transpose();
-    for (int i = 0; i < nf; ++i) Hr(fpos_[i], fpos_[j]) += GtHeeG(i, j);
-  }
-}
-
-bool ContactSpace::factorReducedInertia() {
-  // In place in Hr_ with Eigen's own factorization (what Eigen::LLT::compute runs on its copy),
-  // without the copy and without the L1 norm that LLT::compute also takes for rcond estimates.
-  const int r = k_ - d_;
-  if (d_ == 0) Hr_.topLeftCorner(k_, k_) = H_;
-  auto L = Hr_.topLeftCorner(r, r);
-  if (Eigen::internal::llt_inplace<double, Eigen::Lower>::blocked(L) != -1) return false;
-  return choleskyPivotRatioOfDiagonal(L.diagonal()) >= conditionTolerance();
 }
 
 Eigen::MatrixXd ContactSpace::JbarcT() const {
@@ -466,67 +341,50 @@ void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {
   for (Eigen::Index j = 0; j < x.cols(); ++j) removeSpan(CnT_.leftCols(d_), x.col(j));
 }
 
-void ContactSpace::applyPhiRootVector(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const {
-  // y = L⁻¹ Qᵀ x, Qᵀ x = x_keep + G̃ᵀ x_e.
-  if (d_ == 0) {
-    y = x;
-  } else {
-    const int nf = static_cast<int>(cand_.size()) - d_;
-    for (int a = 0; a < runs_; ++a) y.segment(runs_dst_[a], runs_len_[a]) = x.segment(runs_src_[a], runs_len_[a]);
-    for (int j = 0; j < nf; ++j) {
-      double sum = 0.0;
-      for (int e = 0; e < d_; ++e) sum += G_(e, j) * x[elim_[e]];
-      y[fpos_[j]] += sum;
-    }
-  }
-  factorL().solveInPlace(y);
+void ContactSpace::liftTransposed(const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::VectorXd> out) const {
+  // Tᵀ w = w_act + B₀ᵀ w_base (on the leg columns) − Ẽ (Ñᵀ w_base).
+  out = w.tail(k_);
+  for (size_t a = 0; a < leg_.size(); ++a) out[leg_[a]] += B_.col(a).dot(w.head<6>());
+  if (f_ == 0) return;
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> e = Nt_.transpose() * w.head<6>();
+  out.noalias() -= Et_.leftCols(f_) * e;
 }
 
-void ContactSpace::applyPhiRootTVector(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x) const {
-  // x = Q L⁻ᵀ y: z = L⁻ᵀ y on the free joints, G z on the ones solved for.
-  if (d_ == 0) {
-    x = y;
-    factorU().solveInPlace(x);
-    return;
-  }
-  const int r = k_ - d_, nf = static_cast<int>(cand_.size()) - d_;
-  auto z = tmp_k_.head(r);
-  z = y;
-  factorU().solveInPlace(z);
-  for (int a = 0; a < runs_; ++a) x.segment(runs_src_[a], runs_len_[a]) = z.segment(runs_dst_[a], runs_len_[a]);
-  for (int e = 0; e < d_; ++e) {
-    double sum = 0.0;
-    for (int j = 0; j < nf; ++j) sum += G_(e, j) * z[fpos_[j]];
-    x[elim_[e]] = sum;
-  }
+void ContactSpace::accelerationOfTorque(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> qdd) const {
+  // A⁻¹N_cᵀ = A⁻¹ − A⁻¹J_cᵀΛ_cJ_cA⁻¹ = Sᵀ(I − X Λ_c Xᵀ)S with A⁻¹ = SᵀS, S = D^(-1/2) L⁻ᵀ, X = S J_cᵀ.
+  tmp_n_.head<6>().setZero();
+  tmp_n_.tail(k_) = tau;
+  robot_.solveAHalf(qdd, tmp_n_);
+  const auto X = X_.topRows(xrows_);
+  tmp_c_.noalias() = X.transpose() * qdd.head(xrows_);
+  llt_c_.solveInPlace(tmp_c_);
+  qdd.head(xrows_).noalias() -= X * tmp_c_;
+  robot_.solveAHalfTransposed(qdd);
 }
 
-void ContactSpace::applyPhiRoot(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> Y) const {
-  for (Eigen::Index j = 0; j < X.cols(); ++j) applyPhiRootVector(X.col(j), Y.col(j));
-}
-
-void ContactSpace::applyPhiRootT(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> X) const {
-  for (Eigen::Index j = 0; j < Y.cols(); ++j) applyPhiRootTVector(Y.col(j), X.col(j));
-}
-
-void ContactSpace::applyPhiRootRight(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> YRt) const {
-  // Y Q = Y_keep + Y_e G̃ (contiguous columns), then Y Q L⁻ᵀ.
-  if (d_ == 0) {
-    YRt = Y;
-  } else {
-    const int nf = static_cast<int>(cand_.size()) - d_;
-    for (int a = 0; a < runs_; ++a) YRt.middleCols(runs_dst_[a], runs_len_[a]) = Y.middleCols(runs_src_[a], runs_len_[a]);
-    for (int j = 0; j < nf; ++j) {
-      for (int e = 0; e < d_; ++e) YRt.col(fpos_[j]) += G_(e, j) * Y.col(elim_[e]);
-    }
-  }
-  factorU().solveInPlace<Eigen::OnTheRight>(YRt);
+void ContactSpace::taskInverseInertia(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> Y,
+                                      Eigen::Ref<Eigen::MatrixXd> W, Eigen::Ref<Eigen::MatrixXd> LstarInv) const {
+  // J A⁻¹N_cᵀ Jᵀ = YᵀY − (XᵀY)ᵀ Λ_c (XᵀY) with Y = S Jᵀ; Λ_c = L_c⁻ᵀ L_c⁻¹ (Λ_c⁻¹ = L_c L_cᵀ), so
+  // the second term is W_cᵀ W_c with W_c = L_c⁻¹ Xᵀ Y (X's rows past xrows_ are zero). The free
+  // base directions' term (J_b Ñ)(J_b Ñ)ᵀ joins it as f more rows of W.
+  Y = J.transpose();
+  robot_.solveAHalf(Y, Y);
+  auto Wc = W.topRows(c_);
+  Wc.noalias() = X_.topRows(xrows_).transpose() * Y.topRows(xrows_);
+  llt_c_.matrixL().solveInPlace(Wc);
+  for (int l = 0; l < f_; ++l) W.row(c_ + l).noalias() = (J.leftCols<6>() * Nt_.col(l)).transpose();
+  LstarInv.setZero();
+  LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(Y.transpose());
+  LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(W.topRows(c_ + f_).transpose(), -1.0);
 }
 
 void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {
+  // P H P x with H = Tᵀ A T: lifted, through the dense A, and back.
   tmp_k_ = x;
   project(tmp_k_);
-  out.noalias() = H_ * tmp_k_;
+  lift(tmp_k_, tmp_n_);
+  tmp_n2_.noalias() = robot_.A() * tmp_n_;
+  liftTransposed(tmp_n2_, out);
   project(out);
 }
 

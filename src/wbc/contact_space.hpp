@@ -54,24 +54,24 @@ bool wellConditioned(const Decomposition& dec, double tol) {
   return choleskyPivotRatio(dec) >= tol;
 }
 
-// Most actuated columns a contact set's legs have (the candidates for the joints that C's rows
-// are solved for); the constructor checks it.
+// Most actuated columns a contact set's legs have (C's non-zero columns); the constructor checks it.
 inline constexpr int kMaxLegColumns = 16;
 
 // Contact-space quantities for one contact set (one or two contacts of any type, c rows).
 //
-// Reduced coordinates: q̇ = T q̇_a with T = [B; I] (n×k) spans the velocities that keep the
-// first contact's constraints or, when it leaves base directions free, completes them
-// A-orthogonally. Then
-//   H = Tᵀ A T (k×k, SPD)                    actuated inertia through T,
+// Φ, Λ* and N* are never formed or factored. A⁻¹N_cᵀ = A⁻¹ − A⁻¹J_cᵀΛ_cJ_cA⁻¹ = Sᵀ(I − XΛ_cXᵀ)S,
+// with MuJoCo's factor A⁻¹ = SᵀS (S = D^(-1/2) L⁻ᵀ, robot::RobotView::solveAHalf) and X = S J_cᵀ
+// (Λ_c⁻¹ = XᵀX, Cholesky-factored), gives every product with Φ = S_a A⁻¹N_cᵀ S_aᵀ (S_a: the
+// actuated rows) and the torque's acceleration A⁻¹N_cᵀS_aᵀ τ. For the task inertia and Φ⁺:
+// reduced coordinates q̇ = T q̇_a with T = [B; I] (n×k) span the velocities that keep the first
+// contact's constraints or, when it leaves base directions free, complete them A-orthogonally.
+// Then
+//   H = Tᵀ A T (k×k, SPD; applied, never formed)   actuated inertia through T,
 //   C (d×k)                                  the constraints left on q̈_a (d ≥ 0 rows),
 //   P = I − C⁺C (k×k)                        projector onto the q̇_a that keep every contact,
-//   Q (k×r, r = k − d)                       a basis of null C: C solved for d joints of the
-//                                            contacts' legs (q̇_e = G q̇_f, e chosen by a
-//                                            column-pivoted QR of C on those legs' columns),
-//                                            the other r joints free (d = 0: Q = I),
-//   H_r = Qᵀ H Q = L Lᵀ (r×r),  Φ = Q H_r⁻¹ Qᵀ = Rᵀ R with R = L⁻¹ Qᵀ (r×k),
-//   Φ⁺ = P H P,  Ū = A⁻¹N_cᵀSᵀΦ⁺ = T P,  A⁻¹N_cᵀSᵀ = T Φ.
+//   Φ⁺ = P H P,  Ū = A⁻¹N_cᵀSᵀΦ⁺ = T P,  A⁻¹N_cᵀSᵀ = T Φ,
+//   J* Φ J*ᵀ = J A⁻¹N_cᵀ Jᵀ − (J_b Ñ)(J_b Ñ)ᵀ     (J_b: J's base columns; Ñ below, f = 0 columns
+//                                            unless the contacts leave base directions free).
 // Fast path (first contact Sole6): B = −J_c1,base⁻¹ J_c1,act (6×k) is zero outside the s columns
 // of the first foot's leg and is stored and applied as those columns only; C = J_c2 T.
 // Chosen rows (first contact Line5, and a second contact): the same with the first contact's five
@@ -85,11 +85,11 @@ inline constexpr int kMaxLegColumns = 16;
 // C = U⊥ᵀ J_c,act. B₀ is zero outside the s columns of the contacts' legs and is stored as those
 // columns; the completion is kept as its factors Ñ = N_b L_F⁻ᵀ (6×f) and Ẽ = E L_F⁻ᵀ (k×f), f = 6 − r,
 // F = L_F L_Fᵀ, so B = B₀ − Ñ Ẽᵀ and H = T₀ᵀAT₀ − Ẽ Ẽᵀ are applied, never formed densely.
-// Why: Z = [T Q, [N_b; 0]] spans null J_c and ZᵀAZ is block-diagonal, so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ
-// gives, as S Z = [Q, 0], Φ = Q (QᵀHQ)⁻¹ Qᵀ, the H-constrained inverse of H on null C (for any
-// basis Q of it), whose pseudo-inverse is P H P. C is zero outside the contacts' legs' columns
-// (J_c2 and B₀ are), so G fills only those. The dense definitions are checked against these in
-// tests/wbc/contact_space_test.cpp.
+// Why: with Q any basis of null C, Z = [T Q, [N_b; 0]] spans null J_c and ZᵀAZ is block-diagonal,
+// so A⁻¹N_cᵀ = Z (ZᵀAZ)⁻¹ Zᵀ = T Φ Tᵀ + [Ñ; 0][Ñ; 0]ᵀ with Φ = Q (QᵀHQ)⁻¹ Qᵀ, the H-constrained
+// inverse of H on null C, whose pseudo-inverse is P H P; J* = J T P and P Φ = Φ then give the task
+// inertia above, and Tᵀ S_aᵀ = I gives T Φ = A⁻¹N_cᵀS_aᵀ. The dense definitions are checked against
+// these in tests/wbc/contact_space_test.cpp.
 class ContactSpace {
  public:
   // `contacts`: 1 or 2 contacts, none of type None, in row order (put a Sole6 first when there is
@@ -98,9 +98,8 @@ class ContactSpace {
   ContactSpace(const robot::RobotView& robot, std::vector<Contact> contacts);
 
   // Recomputes everything for the robot's current state. Returns false if Λ_c⁻¹, J_c1,base (fast
-  // path), F (general path), C Cᵀ, C_e or H (H_r = QᵀHQ when d > 0) is numerically singular beyond
-  // the documented tolerance (see conditionTolerance()), or if d exceeds the joints of the last
-  // contact's leg (never for two feet of six joints each).
+  // path), F (general path) or C Cᵀ is numerically singular beyond the documented tolerance (see
+  // conditionTolerance()).
   bool compute();
 
   // Rows c = Σ contactRows over the contacts.
@@ -132,9 +131,8 @@ class ContactSpace {
   // Internal wrenches Z (c×d): contact wrenches λ = Z y that balance on the base (J_c,baseᵀ Z = 0),
   // so τ = J_c,actᵀ Z y changes λ by −Z y and no acceleration. d = c − rank J_c,base (0: none).
   const Eigen::Ref<const Eigen::MatrixXd> internalWrenches() const { return Zint_.leftCols(d_); }
-  // Cholesky pivots (of Λ_c⁻¹, F, H or H_r, and C Cᵀ) and LU pivots |U_ii| of C_e below this
-  // fraction of the largest pivot of the same matrix count as zero, as does an LU
-  // reciprocal-condition estimate of J_c1,base below it;
+  // Cholesky pivots (of Λ_c⁻¹, F and C Cᵀ) below this fraction of the largest pivot of the same
+  // matrix count as zero, as does an LU reciprocal-condition estimate of J_c1,base below it;
   // compute() then fails. Pivots lie inside the eigenvalue range, so a failure means a condition
   // number above 1/conditionTolerance() (not every such matrix is caught). Singular values of
   // J_c,base below it times the largest count as zero (the base directions the contacts leave free).
@@ -146,19 +144,14 @@ class ContactSpace {
   void lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<Eigen::VectorXd> q) const;
   // x ← P x for each column of x (k×cols); identity when d = 0.
   void project(Eigen::Ref<Eigen::MatrixXd> x) const;
-  // Y = R X (phiRank()×cols) for X (k×cols), R = L⁻¹Qᵀ a square root of Φ: Φ = Rᵀ R, so
-  // Xᵀ Φ X = (RX)ᵀ(RX). Column by column; for tests.
-  void applyPhiRoot(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> Y) const;
-  // X = Rᵀ Y (k×cols) for Y (phiRank()×cols); Rᵀ R X = Φ X. Column by column; for tests.
-  void applyPhiRootT(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> X) const;
-  // y = R x (phiRank()) for one vector x (k), with Eigen's vector triangular solve; x, y distinct.
-  void applyPhiRootVector(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> y) const;
-  // x = Rᵀ y (k) for one vector y (phiRank()); x, y distinct.
-  void applyPhiRootTVector(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> x) const;
-  // YRt = Y Rᵀ = Y Q L⁻ᵀ (rows×phiRank()) for Y (rows×k), so Y Φ Yᵀ = (Y Rᵀ)(Y Rᵀ)ᵀ: the columns of
-  // Y Q, then one right-hand triangular solve over contiguous columns. Y and YRt distinct.
-  void applyPhiRootRight(const Eigen::Ref<const Eigen::MatrixXd>& Y, Eigen::Ref<Eigen::MatrixXd> YRt) const;
-  // out = Φ⁺ x = P H P x (k); x and out must not alias.
+  // q̈_τ = A⁻¹N_cᵀS_aᵀ τ = T Φ τ (n): the acceleration a joint torque τ (k) adds to the drift
+  // (eq. 2), so J q̈_τ = J* Φ τ. Allocation-free.
+  void accelerationOfTorque(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> qdd) const;
+  // Λ*⁻¹ = J* Φ J*ᵀ = J A⁻¹N_cᵀ Jᵀ − (J_b Ñ)(J_b Ñ)ᵀ (m×m, lower triangle; the upper is zeroed) for a
+  // task Jacobian J (m×n). Y (n×m) and W ((rows() + 6)×m) are scratch. Allocation-free.
+  void taskInverseInertia(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> Y,
+                          Eigen::Ref<Eigen::MatrixXd> W, Eigen::Ref<Eigen::MatrixXd> LstarInv) const;
+  // out = Φ⁺ x = P H P x (k), H = Tᵀ A T applied through the dense A; x and out must not alias.
   void applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
  private:
@@ -176,16 +169,11 @@ class ContactSpace {
   // General path: B₀, Ñ, Ẽ, C and Z from a QR or the SVD of the stacked base block. False if F is
   // near-singular.
   bool computeGeneralBase();
-  // H = Tᵀ A T from B₀ on the leg columns and, in the general path, Ẽ.
-  void computeH();
-  // From C (d×k, in C_) and H: Cnᵀ (orthonormalized rows of C, as columns), the joints e solved
-  // for and G, and H_r = QᵀHQ. False if C Cᵀ or C_e (its LU's pivots) is near-singular, or if d
-  // exceeds the last contact's leg joints.
-  bool eliminateConstraints();
-  // H_r = QᵀHQ from H, G and the free joints that eliminateConstraints() chose.
-  void formReducedInertia();
-  // Factors H_r (H itself when d = 0). False if it is near-singular.
-  bool factorReducedInertia();
+  // From C (d×k, in C_): Cnᵀ, the orthonormalized rows of C as columns. False if C Cᵀ is
+  // near-singular.
+  bool orthonormalizeConstraints();
+  // out = Tᵀ w (k) for w (n).
+  void liftTransposed(const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::VectorXd> out) const;
 
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   // Matrices of at most 12 rows and 6 or 12 columns, or at most 6×6, kept off the heap.
@@ -215,35 +203,14 @@ class ContactSpace {
   // Actuated indices of the columns B₀ may fill, s: the first foot's leg joints (fast path), or the
   // legs of every contact (general path), each leg from its foot up.
   std::vector<int> leg_;
-  // Reduced coordinates: B₀ on the leg columns (6×s), H (k×k); C (d×k), and Cnᵀ (k×d) with
-  // orthonormal columns spanning those of Cᵀ (zero off the contacts' legs), so P = I − Cnᵀ Cn.
-  // Scratch: J_c,act on the leg columns (c×s), A_ab B₀ (6×s), A_ab B₀ (k×s), B₀ᵀA_bbB₀ (s×s).
-  Eigen::MatrixXd B_, H_, C_, CnT_, Jleg_, AbbB_, AabB_, BtAbbB_;
-  // Actuated columns of every contact's leg (where C may be non-zero), s_c of them: the last
-  // contact's leg first (its ecand_ columns hold the joints solved for), then the other.
+  // Reduced coordinates: B₀ on the leg columns (6×s); C (d×k), and Cnᵀ (k×d) with orthonormal
+  // columns spanning those of Cᵀ (zero off the contacts' legs), so P = I − Cnᵀ Cn.
+  // Scratch: J_c,act on the leg columns (c×s).
+  Eigen::MatrixXd B_, C_, CnT_, Jleg_;
+  // Actuated columns of every contact's leg (where C may be non-zero), s_c of them.
   std::vector<int> cand_;
-  int ecand_ = 0;
-  // The basis Q of null C: the r = k − d free joints (keep_, ascending; the first r entries) and
-  // the d joints solved for (elim_, first d entries); q̇_e = G q̇_f, where f are the free
-  // candidates, at positions fpos_ of keep_. G: d×(s_c − d).
-  std::vector<int> keep_, elim_, fpos_;
-  using MatrixDS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxLegColumns>;
-  // The transpose's shape (Cnᵀ on the candidates).
-  using MatrixSD = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxContactRows>;
-  // C on the candidates (d×s_c), and G.
-  MatrixDS Ccand_, G_;
-  // C's Gram matrix on the last contact's leg (s_e×s_e) and its LDLT, whose first d pivots are e
-  // when d is less than that leg's joints (a column-pivoted QR's pivots), and the LU of C_e.
-  using MatrixSS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxLegColumns>;
-  Eigen::LDLT<MatrixSS> ldlt_leg_;
-  Eigen::PartialPivLU<MatrixCC> lu_C_;
-  // The free joints as runs_ runs of consecutive joints: runs_len_[i] joints from runs_src_[i]
-  // (actuated index) at runs_dst_[i] (reduced index).
-  int runs_ = 0;
-  std::vector<int> runs_src_, runs_dst_, runs_len_;
-  // H_r = QᵀHQ (r×r; its lower triangle then holds L, below); scratch H(keep, e) (r×d) and
-  // H(keep, e) G (r×(s_c − d)).
-  Eigen::MatrixXd Hr_, Hke_, HkeG_;
+  // C on those columns (d×s_c).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxLegColumns> Ccand_;
   // General path, base directions the contacts leave free (f of them): Ẽ (k×f, stored k×6) and
   // Ñ (6×f), and scratch for J_base Ñ in reduce() (n×6, taken in blocks of n rows).
   Eigen::MatrixXd Et_;
@@ -260,11 +227,6 @@ class ContactSpace {
   Eigen::PartialPivLU<Matrix6d> lu_base_;
   // Chosen rows: the LU of their base block's transpose (for Z).
   Eigen::PartialPivLU<Matrix6d> lu_base_t_;
-  // L, the Cholesky factor of H_r = L Lᵀ (of H when d = 0), as a triangular view of Hr_'s lower
-  // triangle, where factorReducedInertia() leaves it (phiRank() × phiRank()).
-  auto factorL() const { return Hr_.topLeftCorner(phi_rank_, phi_rank_).triangularView<Eigen::Lower>(); }
-  // Lᵀ, the same storage read as an upper triangle.
-  auto factorU() const { return Hr_.topLeftCorner(phi_rank_, phi_rank_).transpose().triangularView<Eigen::Upper>(); }
   mutable Eigen::VectorXd tmp_k_;
   // Rows d of C (constraints left on q̈_a).
   int d_ = 0;

@@ -23,7 +23,7 @@ struct ModeWorkspace {
         Gbar(robot.nu()),
         g(robot.nu()),
         tmp_k(robot.nu()),
-        tmp_r(robot.nu()),
+        qdd_tau(robot.nv()),
         lambda(cs.rows()),
         mz_weights(cs.rows()),
         fz_weights(cs.rows()),
@@ -41,7 +41,8 @@ struct ModeWorkspace {
     Jdqd.resize(m);
     xdd_ref.resize(m);
     JT.resize(m, robot.nu());
-    JTRt.resize(m, robot.nu());
+    Y.resize(robot.nv(), m);
+    W.resize(cs.rows() + 6, m);
     LstarInv.resize(m, m);
     ldlt_task = Eigen::LDLT<Eigen::MatrixXd>(m);
     F.resize(m);
@@ -60,9 +61,9 @@ struct ModeWorkspace {
   int m;
   Eigen::MatrixXd J;
   Eigen::VectorXd Jdqd, xdd_ref;
-  // J T (m×k; J* = J T P), J T Rᵀ = (R (J T)ᵀ)ᵀ (m×r in its first r = rank Φ columns, Φ = RᵀR),
-  // Λ*⁻¹ (m×m, lower triangle).
-  Eigen::MatrixXd JT, JTRt, LstarInv;
+  // J T (m×k; J* = J T P), Λ*⁻¹ (m×m, lower triangle), and its scratch Y (n×m), W ((c + 6)×m)
+  // (ContactSpace::taskInverseInertia).
+  Eigen::MatrixXd JT, LstarInv, Y, W;
   // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
   // Cholesky missed the straight-kneed single support by six orders of magnitude).
   Eigen::LDLT<Eigen::MatrixXd> ldlt_task;
@@ -72,7 +73,7 @@ struct ModeWorkspace {
   Eigen::VectorXd Gbar;      // Ḡ (k)
   Eigen::VectorXd g;        // stance-foot m_z functional of J̄_cᵀSᵀ (k)
   Eigen::VectorXd tmp_k;    // scratch k
-  Eigen::VectorXd tmp_r;    // scratch for R x (its first rank Φ entries)
+  Eigen::VectorXd qdd_tau;  // A⁻¹N_cᵀSᵀ x of a torque x (n; ContactSpace::accelerationOfTorque)
   Eigen::VectorXd lambda;
   // True when lambda already holds the predicted wrench of result_.tau (distributeLoad's).
   bool lambda_current = false;
@@ -91,11 +92,10 @@ struct ModeWorkspace {
 
   // Contact i's share of the vertical load when the left foot's is share_left (0..1).
   double loadShare(int i, double share_left) const { return foot_of_contact[i] == 0 ? share_left : 1.0 - share_left; }
-  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = (J T Rᵀ) (R x); x, out distinct.
+  // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = J A⁻¹N_cᵀSᵀ x; x, out distinct.
   void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
-    const int r = cs.phiRank();
-    cs.applyPhiRootVector(x, tmp_r.head(r));
-    tmp_m.noalias() = JTRt.leftCols(r) * tmp_r.head(r);
+    cs.accelerationOfTorque(x, qdd_tau);
+    tmp_m.noalias() = J * qdd_tau;
     ldlt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
     cs.project(out);
@@ -203,13 +203,10 @@ Eigen::MatrixXd WholeBodyController::taskNullSpaceT(const ContactSet& c) const {
 
 void WholeBodyController::predictAcceleration(const ContactSet& c, const Eigen::VectorXd& tau,
                                               Eigen::VectorXd& qdd) const {
-  // q̈ = q̈₀ + A⁻¹N_cᵀSᵀτ = q̈₀ + T Φ τ.
+  // q̈ = q̈₀ + A⁻¹N_cᵀSᵀτ.
   ModeWorkspace& w = mode(c);
-  const int r = w.cs.phiRank();
-  w.cs.applyPhiRootVector(tau, w.tmp_r.head(r));
-  w.cs.applyPhiRootTVector(w.tmp_r.head(r), w.tmp_k);
   qdd.resize(n_);
-  w.cs.lift(w.tmp_k, qdd);
+  w.cs.accelerationOfTorque(tau, qdd);
   qdd += w.cs.qddDrift();
 }
 
@@ -434,13 +431,10 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   }
   buildTasks(w, ref);
 
-  // Tasks (eqs. 5-10): J* = J Ū = J T P, Λ*⁻¹ = J* Φ J*ᵀ = (J* Rᵀ)(J* Rᵀ)ᵀ (Φ P = Φ, so J T Rᵀ
-  // serves), c_x = J̇q̇ + J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
+  // Tasks (eqs. 5-10): J* = J Ū = J T P, Λ*⁻¹ = J* Φ J*ᵀ (from A⁻¹N_cᵀ, ContactSpace), c_x = J̇q̇ +
+  // J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
   cs.reduce(w.J, w.JT);
-  auto JTRt = w.JTRt.leftCols(cs.phiRank());
-  cs.applyPhiRootRight(w.JT, JTRt);
-  w.LstarInv.setZero();
-  w.LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(JTRt);
+  cs.taskInverseInertia(w.J, w.Y, w.W, w.LstarInv);
   w.ldlt_task.compute(w.LstarInv);
   result_.task_pivot_ratio = choleskyPivotRatio(w.ldlt_task);
   if (!(result_.task_pivot_ratio >= taskPivotTolerance())) {

@@ -47,10 +47,6 @@ void expectDenseDefinitions(const robot::RobotView& view, const wbc::ContactSpac
 
   // The operators, applied to the columns of I.
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(k, k);
-  const int r = cs.phiRank();
-  Eigen::MatrixXd root(r, k), phi(k, k);
-  cs.applyPhiRoot(I, root);
-  cs.applyPhiRootT(root, phi);
   Eigen::MatrixXd phi_pinv(k, k), ubar(n, k), t_phi(n, k);
   for (int j = 0; j < k; ++j) {
     Eigen::VectorXd col(k);
@@ -61,36 +57,26 @@ void expectDenseDefinitions(const robot::RobotView& view, const wbc::ContactSpac
     Eigen::VectorXd q(n);
     cs.lift(e, q);
     ubar.col(j) = q;
-    cs.lift(phi.col(j), q);
+    cs.accelerationOfTorque(I.col(j), q);
     t_phi.col(j) = q;
   }
-  EXPECT_LT((phi - Phi).norm(), 1e-9 * Phi.norm());
-  // The right-hand form (the tick's J T Rᵀ): (Y Rᵀ)(Y Rᵀ)ᵀ = Y Φ Yᵀ, and Y Rᵀ = (R Yᵀ)ᵀ.
+  // The task inertia of a Jacobian (a random one, 7 rows): J* Φ J*ᵀ with J* = J Ū.
   {
     std::srand(5);
-    const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(7, k);
-    Eigen::MatrixXd YRt(7, r);
-    cs.applyPhiRootRight(Y, YRt);
-    Eigen::MatrixXd RYt(r, 7);
-    cs.applyPhiRoot(Y.transpose(), RYt);
-    EXPECT_LT((YRt - RYt.transpose()).norm(), 1e-12 * RYt.norm());
-    const Eigen::MatrixXd YPhiYt = Y * Phi * Y.transpose();
-    EXPECT_LT((YRt * YRt.transpose() - YPhiYt).norm(), 1e-9 * YPhiYt.norm());
-  }
-  // R has full row rank r: R Rᵀ is invertible (Φ = RᵀR has rank r), and Rᵀ is R's transpose.
-  {
-    std::srand(6);
-    const Eigen::VectorXd x = Eigen::VectorXd::Random(k), y = Eigen::VectorXd::Random(r);
-    Eigen::VectorXd Rx(r), Rty(k);
-    cs.applyPhiRootVector(x, Rx);
-    cs.applyPhiRootTVector(y, Rty);
-    EXPECT_LT(std::abs(y.dot(Rx) - Rty.dot(x)), 1e-12 * y.norm() * Rx.norm() + 1e-12 * x.norm() * Rty.norm());
-    const Eigen::MatrixXd RRt = root * root.transpose();
-    EXPECT_GT(Eigen::FullPivLU<Eigen::MatrixXd>(RRt).rank(), r - 1);
+    const Eigen::MatrixXd J = Eigen::MatrixXd::Random(7, n);
+    Eigen::MatrixXd Y(n, 7), W(cs.rows() + 6, 7), LstarInv(7, 7);
+    cs.taskInverseInertia(J, Y, W, LstarInv);
+    const Eigen::MatrixXd Jstar = J * Ubar;
+    const Eigen::MatrixXd expected = Jstar * Phi * Jstar.transpose();
+    const Eigen::MatrixXd lower = LstarInv.triangularView<Eigen::Lower>();
+    EXPECT_LT((lower - Eigen::MatrixXd(expected.triangularView<Eigen::Lower>())).norm(), 1e-9 * expected.norm());
+    EXPECT_EQ(LstarInv.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().norm(), 0.0);
   }
   EXPECT_LT((phi_pinv - PhiPinv).norm(), 1e-9 * PhiPinv.norm());
   EXPECT_LT((ubar - Ubar).norm(), 1e-9 * Ubar.norm());
+  // A⁻¹N_cᵀSᵀ = T Φ, and its actuated rows are Φ.
   EXPECT_LT((t_phi - AinvNcT.rightCols(k)).norm(), 1e-9 * AinvNcT.norm());
+  EXPECT_LT((t_phi.bottomRows(k) - Phi).norm(), 1e-9 * Phi.norm());
 
   // J Ū = (J T) P for a Jacobian (here a random one).
   std::srand(3);
