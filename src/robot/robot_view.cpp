@@ -155,14 +155,17 @@ void RobotView::solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const
   for (Eigen::Index c = 0; c < Y.cols(); ++c) {
     mjtNum* x = X.col(c).data();
     const mjtNum* y = Y.col(c).data();
-    for (int i = 0; i < nv; ++i) x[i] = y[i];
+    // Past y's last non-zero entry nothing moves (ancestors come first): x = y D^(-1/2) there.
+    int end = nv;
+    for (; end > 0 && y[end - 1] == 0.0; --end) x[end - 1] = y[end - 1] * sqrt_inv[end - 1];
+    for (int i = 0; i < end; ++i) x[i] = y[i];
     // x ← L⁻ᵀ x: from the leaves to the root, each entry leaves its ancestors (dof 0 has none).
-    for (int i = nv - 1; i > 0; --i) {
+    for (int i = end - 1; i > 0; --i) {
       const mjtNum xi = x[i];
       if (xi == 0.0) continue;
       for (int r = anc_first_[i]; r < anc_first_[i + 1]; ++r) x[anc_dof_[r]] -= qLD[anc_adr_[r]] * xi;
     }
-    for (int i = 0; i < nv; ++i) x[i] *= sqrt_inv[i];
+    for (int i = 0; i < end; ++i) x[i] *= sqrt_inv[i];
   }
 }
 

@@ -65,6 +65,7 @@ class RobotView {
   // X₁ᵀ X₂ = Y₁ᵀ A⁻¹ Y₂ at half the cost of a solve. n×c, column-major. Allocation-free.
   // mj_solveM2's arithmetic in its order, column by column, skipping zero entries (a contact
   // Jacobian's column is zero off its leg and the base), so the result is the same bit for bit.
+  // X and Y may be the same matrix.
   void solveAHalf(Eigen::Ref<Eigen::MatrixXd> X, const Eigen::Ref<const Eigen::MatrixXd>& Y) const;
   // The transposed half, in place: x ← L⁻¹ D^(-1/2) x (n), so that A⁻¹ y is this applied to
   // solveAHalf's D^(-1/2) L⁻ᵀ y (mj_solveM's second half, in its order). Allocation-free.

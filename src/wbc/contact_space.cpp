@@ -24,13 +24,6 @@ void appendLegColumns(const mjModel* m, int site, std::vector<int>& cols) {
   }
 }
 
-// x ← (I − M Mᵀ) x for M (k×d, d ≤ kMaxContactRows) with orthonormal columns: P x with M = Cnᵀ.
-template <typename Basis>
-void removeSpan(const Basis& M, Eigen::Ref<Eigen::VectorXd> x) {
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = M.transpose() * x;
-  x.noalias() -= M * t;
-}
-
 }  // namespace
 
 ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> contacts)
@@ -44,6 +37,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
       Jc_(c_, n_),
       JcT_(n_, c_),
       X_(n_, c_),
+      QX_(n_, c_),
       LcInv_(c_, c_),
       J6_(6, n_),
       JcDotQdot_(c_),
@@ -86,10 +80,10 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   // C and W have at most c rows / columns (fast path: exactly d = c − 6).
   const int d_max = fast_ ? d_ : c_;
   C_.setZero(d_max, k_);  // the general path writes C on the legs' columns only
-  CnT_.setZero(k_, d_max);
   Zint_.resize(c_, d_max);
   Zint_.setZero();
   Ccand_.resize(std::min(d_max, kMaxContactRows), static_cast<int>(cand_.size()));
+  CnTcand_.resize(static_cast<int>(cand_.size()), Ccand_.rows());
 }
 
 bool ContactSpace::compute() {
@@ -107,6 +101,10 @@ bool ContactSpace::compute() {
   LcInv_.selfadjointView<Eigen::Lower>().rankUpdate(X.transpose());
   llt_c_.compute(LcInv_);
   if (!wellConditioned(llt_c_, tol)) return false;
+  // Q_X = X L_c⁻ᵀ: orthonormal columns spanning X's, so X Λ_c Xᵀ = Q_X Q_Xᵀ.
+  auto QX = QX_.topRows(xrows_);
+  QX = X;
+  llt_c_.matrixU().solveInPlace<Eigen::OnTheRight>(QX);
 
   // Drift: λ₀ = Λ_c (J_c A⁻¹(b+g) − J̇_c q̇), q̈₀ = A⁻¹(J_cᵀλ₀ − (b+g)).
   robot_.solveAHalf(xb_, robot_.bias());
@@ -277,9 +275,9 @@ bool ContactSpace::orthonormalizeConstraints() {
   M.noalias() = Cc * Cc.transpose();
   const Eigen::LLT<MatrixCC> llt_C(M);
   if (!wellConditioned(llt_C, conditionTolerance())) return false;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxContactRows> CnT = Cc.transpose();
+  auto CnT = CnTcand_.leftCols(d_);
+  CnT = Cc.transpose();
   llt_C.matrixU().solveInPlace<Eigen::OnTheRight>(CnT);
-  for (int i = 0; i < sc; ++i) CnT_.row(cand_[i]).head(d_) = CnT.row(i);
   return true;
 }
 
@@ -291,10 +289,14 @@ Eigen::MatrixXd ContactSpace::JbarcT() const {
   return out;
 }
 
-void ContactSpace::wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> lambda) const {
+void ContactSpace::halfSolveTorque(const Eigen::Ref<const Eigen::VectorXd>& tau) const {
   tmp_n_.head<6>().setZero();
   tmp_n_.tail(k_) = tau;
   robot_.solveAHalf(tmp_n2_, tmp_n_);
+}
+
+void ContactSpace::wrench(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> lambda) const {
+  halfSolveTorque(tau);
   tmp_c_.noalias() = X_.topRows(xrows_).transpose() * tmp_n2_.head(xrows_);
   llt_c_.solveInPlace(tmp_c_);
   lambda = lambdaDrift_ - tmp_c_;
@@ -337,8 +339,17 @@ void ContactSpace::lift(const Eigen::Ref<const Eigen::VectorXd>& qa, Eigen::Ref<
 }
 
 void ContactSpace::project(Eigen::Ref<Eigen::MatrixXd> x) const {
+  // x ← x − Cnᵀ (Cn x) on the legs' columns, where Cnᵀ can be non-zero.
   if (d_ == 0) return;
-  for (Eigen::Index j = 0; j < x.cols(); ++j) removeSpan(CnT_.leftCols(d_), x.col(j));
+  const auto CnT = CnTcand_.leftCols(d_);
+  const int sc = static_cast<int>(cand_.size());
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxLegColumns, 1> x_cand(sc);
+  for (Eigen::Index j = 0; j < x.cols(); ++j) {
+    for (int i = 0; i < sc; ++i) x_cand[i] = x(cand_[i], j);
+    const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxContactRows, 1> t = CnT.transpose() * x_cand;
+    x_cand.noalias() = CnT * t;
+    for (int i = 0; i < sc; ++i) x(cand_[i], j) -= x_cand[i];
+  }
 }
 
 void ContactSpace::liftTransposed(const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::VectorXd> out) const {
@@ -352,30 +363,52 @@ void ContactSpace::liftTransposed(const Eigen::Ref<const Eigen::VectorXd>& w, Ei
 
 void ContactSpace::accelerationOfTorque(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> qdd) const {
   // A⁻¹N_cᵀ = A⁻¹ − A⁻¹J_cᵀΛ_cJ_cA⁻¹ = Sᵀ(I − X Λ_c Xᵀ)S with A⁻¹ = SᵀS, S = D^(-1/2) L⁻ᵀ, X = S J_cᵀ.
-  tmp_n_.head<6>().setZero();
-  tmp_n_.tail(k_) = tau;
-  robot_.solveAHalf(qdd, tmp_n_);
-  const auto X = X_.topRows(xrows_);
-  tmp_c_.noalias() = X.transpose() * qdd.head(xrows_);
-  llt_c_.solveInPlace(tmp_c_);
-  qdd.head(xrows_).noalias() -= X * tmp_c_;
+  halfSolveTorque(tau);
+  qdd = tmp_n2_;
+  const auto QX = QX_.topRows(xrows_);
+  tmp_c_.noalias() = QX.transpose() * qdd.head(xrows_);
+  qdd.head(xrows_).noalias() -= QX * tmp_c_;
   robot_.solveAHalfTransposed(qdd);
 }
 
 void ContactSpace::taskInverseInertia(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> Y,
-                                      Eigen::Ref<Eigen::MatrixXd> W, Eigen::Ref<Eigen::MatrixXd> LstarInv) const {
-  // J A⁻¹N_cᵀ Jᵀ = YᵀY − (XᵀY)ᵀ Λ_c (XᵀY) with Y = S Jᵀ; Λ_c = L_c⁻ᵀ L_c⁻¹ (Λ_c⁻¹ = L_c L_cᵀ), so
-  // the second term is W_cᵀ W_c with W_c = L_c⁻¹ Xᵀ Y (X's rows past xrows_ are zero). The free
-  // base directions' term (J_b Ñ)(J_b Ñ)ᵀ joins it as f more rows of W.
+                                      Eigen::Ref<Eigen::MatrixXd> W, Eigen::Ref<Eigen::VectorXi> extent,
+                                      Eigen::Ref<Eigen::MatrixXd> LstarInv) const {
+  // J A⁻¹N_cᵀ Jᵀ = YᵀY − (XᵀY)ᵀ Λ_c (XᵀY) with Y = S Jᵀ, and X Λ_c Xᵀ = Q_X Q_Xᵀ, so the second term
+  // is W_cᵀ W_c with W_c = Q_Xᵀ Y = L_c⁻¹ Xᵀ Y (X's rows past xrows_ are zero). The free base
+  // directions' term (J_b Ñ)(J_b Ñ)ᵀ joins it as f more rows of W.
+  const Eigen::Index m = J.rows();
+  // Row j of J is zero past its last non-zero column, and L⁻ᵀ moves entries to ancestors only,
+  // which MuJoCo numbers first: Y's column j is zero from extent[j] on (a pelvis row: 6 of n).
+  for (Eigen::Index j = 0; j < m; ++j) {
+    int e = n_;
+    while (e > 0 && J(j, e - 1) == 0.0) --e;
+    extent[j] = e;
+  }
   Y = J.transpose();
   robot_.solveAHalf(Y, Y);
-  auto Wc = W.topRows(c_);
-  Wc.noalias() = X_.topRows(xrows_).transpose() * Y.topRows(xrows_);
-  llt_c_.matrixL().solveInPlace(Wc);
+  W.topRows(c_).noalias() = QX_.topRows(xrows_).transpose() * Y.topRows(xrows_);
   for (int l = 0; l < f_; ++l) W.row(c_ + l).noalias() = (J.leftCols<6>() * Nt_.col(l)).transpose();
+  // As dot products, YᵀY over the rows both columns reach (fewer instructions than Eigen's rank
+  // updates at these sizes).
+  const auto Wr = W.topRows(c_ + f_);
   LstarInv.setZero();
-  LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(Y.transpose());
-  LstarInv.selfadjointView<Eigen::Lower>().rankUpdate(W.topRows(c_ + f_).transpose(), -1.0);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    for (Eigen::Index i = j; i < m; ++i) {
+      const int rows = std::min(extent[i], extent[j]);
+      LstarInv(i, j) = Y.col(i).head(rows).dot(Y.col(j).head(rows)) - Wr.col(i).dot(Wr.col(j));
+    }
+  }
+}
+
+void ContactSpace::taskAccelerationOfTorque(const Eigen::Ref<const Eigen::MatrixXd>& Y, const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                            const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> xdd) const {
+  // J Sᵀ(I − Q_XQ_Xᵀ)S v = Yᵀs − (Q_XᵀY)ᵀ(Q_Xᵀs), v = [0; τ] (the free base directions' term of
+  // taskInverseInertia() has no part here: [Ñ; 0]ᵀ v = 0).
+  halfSolveTorque(tau);
+  xdd.noalias() = Y.transpose() * tmp_n2_;
+  tmp_c_.noalias() = QX_.topRows(xrows_).transpose() * tmp_n2_.head(xrows_);
+  xdd.noalias() -= W.topRows(c_).transpose() * tmp_c_;
 }
 
 void ContactSpace::applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {

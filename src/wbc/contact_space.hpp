@@ -148,9 +148,15 @@ class ContactSpace {
   // (eq. 2), so J q̈_τ = J* Φ τ. Allocation-free.
   void accelerationOfTorque(const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> qdd) const;
   // Λ*⁻¹ = J* Φ J*ᵀ = J A⁻¹N_cᵀ Jᵀ − (J_b Ñ)(J_b Ñ)ᵀ (m×m, lower triangle; the upper is zeroed) for a
-  // task Jacobian J (m×n). Y (n×m) and W ((rows() + 6)×m) are scratch. Allocation-free.
+  // task Jacobian J (m×n). Also fills Y = S Jᵀ (n×m) and W ((rows() + 6)×m: Q_XᵀY = L_c⁻¹XᵀY in its first
+  // rows()), which taskAccelerationOfTorque() reuses; `extent` (m) is scratch. Allocation-free.
   void taskInverseInertia(const Eigen::Ref<const Eigen::MatrixXd>& J, Eigen::Ref<Eigen::MatrixXd> Y,
-                          Eigen::Ref<Eigen::MatrixXd> W, Eigen::Ref<Eigen::MatrixXd> LstarInv) const;
+                          Eigen::Ref<Eigen::MatrixXd> W, Eigen::Ref<Eigen::VectorXi> extent,
+                          Eigen::Ref<Eigen::MatrixXd> LstarInv) const;
+  // J* Φ τ = J A⁻¹N_cᵀS_aᵀ τ (m) for a torque τ (k), from Y and W of taskInverseInertia() in this
+  // state: Yᵀs − W_cᵀ(Q_Xᵀs) with s = S [0; τ]. Allocation-free.
+  void taskAccelerationOfTorque(const Eigen::Ref<const Eigen::MatrixXd>& Y, const Eigen::Ref<const Eigen::MatrixXd>& W,
+                                const Eigen::Ref<const Eigen::VectorXd>& tau, Eigen::Ref<Eigen::VectorXd> xdd) const;
   // out = Φ⁺ x = P H P x (k), H = Tᵀ A T applied through the dense A; x and out must not alias.
   void applyPhiPinv(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
@@ -172,6 +178,8 @@ class ContactSpace {
   // From C (d×k, in C_): Cnᵀ, the orthonormalized rows of C as columns. False if C Cᵀ is
   // near-singular.
   bool orthonormalizeConstraints();
+  // tmp_n2_ = S [0; τ] (n) for a torque τ (k), S = D^(-1/2) L⁻ᵀ (MuJoCo's half solve).
+  void halfSolveTorque(const Eigen::Ref<const Eigen::VectorXd>& tau) const;
   // out = Tᵀ w (k) for w (n).
   void liftTransposed(const Eigen::Ref<const Eigen::VectorXd>& w, Eigen::Ref<Eigen::VectorXd> out) const;
 
@@ -193,8 +201,9 @@ class ContactSpace {
   static constexpr double kChosenRowsConditionMin = 1e-3;
   // The rows of J_c the chosen rows leave (d×n).
   Eigen::MatrixXd Jrest_;
-  // J_c (c×n), J_cᵀ and X = D^(-1/2) L⁻ᵀ J_cᵀ (n×c; Λ_c⁻¹ = XᵀX), Λ_c⁻¹ (c×c, lower); J6: 6×n scratch.
-  Eigen::MatrixXd Jc_, JcT_, X_, LcInv_, J6_;
+  // J_c (c×n), J_cᵀ and X = D^(-1/2) L⁻ᵀ J_cᵀ (n×c; Λ_c⁻¹ = XᵀX = L_c L_cᵀ), Q_X = X L_c⁻ᵀ (n×c,
+  // orthonormal columns; its first xrows_ rows), Λ_c⁻¹ (c×c, lower); J6: 6×n scratch.
+  Eigen::MatrixXd Jc_, JcT_, X_, QX_, LcInv_, J6_;
   // Rows of X that can be non-zero: the base and every dof up to the contacts' legs' last.
   int xrows_ = 0;
   Eigen::VectorXd JcDotQdot_, qddDrift_, lambdaDrift_, xb_;
@@ -203,14 +212,15 @@ class ContactSpace {
   // Actuated indices of the columns B₀ may fill, s: the first foot's leg joints (fast path), or the
   // legs of every contact (general path), each leg from its foot up.
   std::vector<int> leg_;
-  // Reduced coordinates: B₀ on the leg columns (6×s); C (d×k), and Cnᵀ (k×d) with orthonormal
-  // columns spanning those of Cᵀ (zero off the contacts' legs), so P = I − Cnᵀ Cn.
-  // Scratch: J_c,act on the leg columns (c×s).
-  Eigen::MatrixXd B_, C_, CnT_, Jleg_;
+  // Reduced coordinates: B₀ on the leg columns (6×s), C (d×k). Scratch: J_c,act on the leg
+  // columns (c×s).
+  Eigen::MatrixXd B_, C_, Jleg_;
   // Actuated columns of every contact's leg (where C may be non-zero), s_c of them.
   std::vector<int> cand_;
-  // C on those columns (d×s_c).
+  // C on those columns (d×s_c), and Cnᵀ there (s_c×d): orthonormal columns spanning those of Cᵀ,
+  // which is zero off the legs, so P = I − Cnᵀ Cn.
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxContactRows, kMaxLegColumns> Ccand_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxLegColumns, kMaxContactRows> CnTcand_;
   // General path, base directions the contacts leave free (f of them): Ẽ (k×f, stored k×6) and
   // Ñ (6×f), and scratch for J_base Ñ in reduce() (n×6, taken in blocks of n rows).
   Eigen::MatrixXd Et_;

@@ -23,7 +23,6 @@ struct ModeWorkspace {
         Gbar(robot.nu()),
         g(robot.nu()),
         tmp_k(robot.nu()),
-        qdd_tau(robot.nv()),
         lambda(cs.rows()),
         mz_weights(cs.rows()),
         fz_weights(cs.rows()),
@@ -43,6 +42,7 @@ struct ModeWorkspace {
     JT.resize(m, robot.nu());
     Y.resize(robot.nv(), m);
     W.resize(cs.rows() + 6, m);
+    extent.resize(m);
     LstarInv.resize(m, m);
     ldlt_task = Eigen::LDLT<Eigen::MatrixXd>(m);
     F.resize(m);
@@ -64,6 +64,7 @@ struct ModeWorkspace {
   // J T (m×k; J* = J T P), Λ*⁻¹ (m×m, lower triangle), and its scratch Y (n×m), W ((c + 6)×m)
   // (ContactSpace::taskInverseInertia).
   Eigen::MatrixXd JT, LstarInv, Y, W;
+  Eigen::VectorXi extent;
   // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
   // Cholesky missed the straight-kneed single support by six orders of magnitude).
   Eigen::LDLT<Eigen::MatrixXd> ldlt_task;
@@ -73,7 +74,6 @@ struct ModeWorkspace {
   Eigen::VectorXd Gbar;      // Ḡ (k)
   Eigen::VectorXd g;        // stance-foot m_z functional of J̄_cᵀSᵀ (k)
   Eigen::VectorXd tmp_k;    // scratch k
-  Eigen::VectorXd qdd_tau;  // A⁻¹N_cᵀSᵀ x of a torque x (n; ContactSpace::accelerationOfTorque)
   Eigen::VectorXd lambda;
   // True when lambda already holds the predicted wrench of result_.tau (distributeLoad's).
   bool lambda_current = false;
@@ -94,8 +94,7 @@ struct ModeWorkspace {
   double loadShare(int i, double share_left) const { return foot_of_contact[i] == 0 ? share_left : 1.0 - share_left; }
   // out = N*ᵀ x = x − J*ᵀ Λ* (J* Φ x) (k), with J* Φ x = J A⁻¹N_cᵀSᵀ x; x, out distinct.
   void applyNstarT(const Eigen::VectorXd& x, Eigen::VectorXd& out) {
-    cs.accelerationOfTorque(x, qdd_tau);
-    tmp_m.noalias() = J * qdd_tau;
+    cs.taskAccelerationOfTorque(Y, W, x, tmp_m);
     ldlt_task.solveInPlace(tmp_m);
     out.noalias() = JT.transpose() * tmp_m;
     cs.project(out);
@@ -434,7 +433,7 @@ const ControlResult& WholeBodyController::compute(const TaskReference& ref) {
   // Tasks (eqs. 5-10): J* = J Ū = J T P, Λ*⁻¹ = J* Φ J*ᵀ (from A⁻¹N_cᵀ, ContactSpace), c_x = J̇q̇ +
   // J q̈₀, F = Λ*(ẍ_ref − c_x), τ = J*ᵀF.
   cs.reduce(w.J, w.JT);
-  cs.taskInverseInertia(w.J, w.Y, w.W, w.LstarInv);
+  cs.taskInverseInertia(w.J, w.Y, w.W, w.extent, w.LstarInv);
   w.ldlt_task.compute(w.LstarInv);
   result_.task_pivot_ratio = choleskyPivotRatio(w.ldlt_task);
   if (!(result_.task_pivot_ratio >= taskPivotTolerance())) {

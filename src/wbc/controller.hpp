@@ -65,7 +65,7 @@ struct TaskReference {
 };
 
 // Why a tick could not produce torques.
-//   SingularContact: Λ_c⁻¹, J_c1,base, F, C Cᵀ, C_e or H (H_r) of the contact space (ContactSpace::compute),
+//   SingularContact: Λ_c⁻¹, J_c1,base, F or C Cᵀ of the contact space (ContactSpace::compute),
 //     or the double-support load-distribution normal matrix, failed its relative pivot test.
 //   SingularTask: Λ*⁻¹ failed WholeBodyController::taskPivotTolerance() (a task lost rank, e.g.
 //     the pelvis height with straight knees).

@@ -63,9 +63,13 @@ void expectDenseDefinitions(const robot::RobotView& view, const wbc::ContactSpac
   // The task inertia of a Jacobian (a random one, 7 rows): J* Φ J*ᵀ with J* = J Ū.
   {
     std::srand(5);
-    const Eigen::MatrixXd J = Eigen::MatrixXd::Random(7, n);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Random(7, n);
+    // Rows that end early, as a pelvis or a leg row does (Y's columns then end there too).
+    J.row(1).tail(n - 6).setZero();
+    J.row(4).tail(n - 12).setZero();
     Eigen::MatrixXd Y(n, 7), W(cs.rows() + 6, 7), LstarInv(7, 7);
-    cs.taskInverseInertia(J, Y, W, LstarInv);
+    Eigen::VectorXi extent(7);
+    cs.taskInverseInertia(J, Y, W, extent, LstarInv);
     const Eigen::MatrixXd Jstar = J * Ubar;
     const Eigen::MatrixXd expected = Jstar * Phi * Jstar.transpose();
     const Eigen::MatrixXd lower = LstarInv.triangularView<Eigen::Lower>();
