@@ -57,11 +57,13 @@ TEST(Outcomes, AFallBeforeTheSteadyStateHasNullMeasuresAndItsTime) {
 }
 
 TEST(Outcomes, AWalkMujocoResetsReportsTheTimeItReached) {
-  // On friction 0.04 the dynamic walk's feet slide until MuJoCo finds the state unstable and
-  // resets its data (time 0): the summary must keep the time the walk reached.
+  // On friction 0.04 the static zero-moment walk's feet slide until MuJoCo finds the state
+  // unstable and resets its data (time 0): the summary must keep the time the walk reached. (Which
+  // slippery walk ends this way rather than in a fall moves with the last bits of the torques; the
+  // dynamic walks at 0.02-0.08 now fall.)
   const fs::path out = tempOut("reset");
-  const RunSummary s =
-      runWalk(loadConfig(preset("dynamic"), {"ground.friction=0.04"}), out.string(), false);
+  const RunSummary s = runWalk(loadConfig(preset("static"), {"ground.friction=0.04", "control.foot_moment=zero"}),
+                               out.string(), false);
   ASSERT_EQ(s.status, "failed") << s.reason;
   ASSERT_NE(s.reason.find("MuJoCo"), std::string::npos) << s.reason;
   EXPECT_GT(s.sim_time, 2.0) << s.reason;
