@@ -1,6 +1,5 @@
 #include "wbc/contact_space.hpp"
 
-#include <array>
 #include <stdexcept>
 
 namespace armswing::wbc {
@@ -77,7 +76,7 @@ ContactSpace::ContactSpace(const robot::RobotView& robot, std::vector<Contact> c
   const int s = static_cast<int>(leg_.size());
   B_.resize(6, s);
   Jleg_.resize(c_, s);
-  // C and W have at most c rows / columns (fast path: exactly d = c − 6).
+  // C has at most c rows (fast path: exactly d = c − 6).
   const int d_max = fast_ ? d_ : c_;
   C_.setZero(d_max, k_);  // the general path writes C on the legs' columns only
   Zint_.resize(c_, d_max);

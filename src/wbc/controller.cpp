@@ -61,9 +61,10 @@ struct ModeWorkspace {
   int m;
   Eigen::MatrixXd J;
   Eigen::VectorXd Jdqd, xdd_ref;
-  // J T (m×k; J* = J T P), Λ*⁻¹ (m×m, lower triangle), and its scratch Y (n×m), W ((c + 6)×m)
-  // (ContactSpace::taskInverseInertia).
+  // J T (m×k; J* = J T P), Λ*⁻¹ (m×m, lower triangle), and Y = S Jᵀ (n×m) and W ((c + 6)×m) of
+  // ContactSpace::taskInverseInertia, which applyNstarT reuses.
   Eigen::MatrixXd JT, LstarInv, Y, W;
+  // Scratch of ContactSpace::taskInverseInertia (m).
   Eigen::VectorXi extent;
   // Λ*⁻¹ factored with diagonal pivoting, so its pivot ratio reveals a task losing rank (plain
   // Cholesky missed the straight-kneed single support by six orders of magnitude).
