@@ -75,6 +75,12 @@ void expectDenseDefinitions(const robot::RobotView& view, const wbc::ContactSpac
     const Eigen::MatrixXd lower = LstarInv.triangularView<Eigen::Lower>();
     EXPECT_LT((lower - Eigen::MatrixXd(expected.triangularView<Eigen::Lower>())).norm(), 1e-9 * expected.norm());
     EXPECT_EQ(LstarInv.triangularView<Eigen::StrictlyUpper>().toDenseMatrix().norm(), 0.0);
+    // The task acceleration of a torque from the same Y and W: J A⁻¹N_cᵀSᵀ τ.
+    const Eigen::VectorXd tau = Eigen::VectorXd::Random(k);
+    Eigen::VectorXd xdd(7);
+    cs.taskAccelerationOfTorque(Y, W, tau, xdd);
+    const Eigen::VectorXd xdd_dense = J * (AinvNcT.rightCols(k) * tau);
+    EXPECT_LT((xdd - xdd_dense).norm(), 1e-9 * xdd_dense.norm());
   }
   EXPECT_LT((phi_pinv - PhiPinv).norm(), 1e-9 * PhiPinv.norm());
   EXPECT_LT((ubar - Ubar).norm(), 1e-9 * Ubar.norm());
