@@ -117,7 +117,6 @@ bool ContactSpace::compute() {
 
   const bool base_ok = fast_ ? computeFastBase() : (rows_chosen_ && computeChosenRowsBase()) || computeGeneralBase();
   if (!base_ok) return false;
-  phi_rank_ = k_ - d_;
   return d_ == 0 || orthonormalizeConstraints();
 }
 

@@ -127,7 +127,7 @@ class ContactSpace {
   // Predicted contact wrench at τ = 0: λ₀ = J̄_cᵀ(b+g) − Λ_c J̇_c q̇, c.
   const Eigen::VectorXd& lambdaDrift() const { return lambdaDrift_; }
   // Rank of Φ found by the last compute(): k − d (k with one contact or none left on q̈_a).
-  int phiRank() const { return phi_rank_; }
+  int phiRank() const { return k_ - d_; }
   // Internal wrenches Z (c×d): contact wrenches λ = Z y that balance on the base (J_c,baseᵀ Z = 0),
   // so τ = J_c,actᵀ Z y changes λ by −Z y and no acceleration. d = c − rank J_c,base (0: none).
   const Eigen::Ref<const Eigen::MatrixXd> internalWrenches() const { return Zint_.leftCols(d_); }
@@ -240,7 +240,6 @@ class ContactSpace {
   mutable Eigen::VectorXd tmp_k_;
   // Rows d of C (constraints left on q̈_a).
   int d_ = 0;
-  int phi_rank_ = 0;
 };
 
 }  // namespace armswing::wbc
