@@ -4,8 +4,8 @@
 Each set draws every --range key uniformly (the wide ranges below when none is given), adds the
 --set keys, and walks configs/human.yaml with them on the chosen walks. With control.task_kp drawn
 and control.task_kd not given, task_kd = 2·sqrt(task_kp) (critical damping). One JSON line per set
-goes to --out; a progress line per set and, at the end, each walk's count of finished sets go to
-standard output.
+goes to --out, which appears when the search is done (a config error leaves none). A progress
+line per set and, at the end, each walk's count of finished sets go to standard output.
 
   python3 scripts/human_key_search.py --sets 400 --seed 2 --out runs/search_wide.jsonl
   python3 scripts/human_key_search.py --sets 1 --walks all --set gait.toe_off=55   # one set
@@ -88,8 +88,8 @@ def walk(binary, sets):
             cmd += ["--set", s]
         run = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         summary = out / "walk" / "summary.json"
-        if not summary.exists():
-            return {"status": "error", "steps": 0, "reason": run.stderr.strip()[-200:]}
+        if not summary.exists():  # a config error or a crash: no walk to record
+            raise RuntimeError(run.stderr.strip()[-300:] or f"{binary} exited {run.returncode} without a summary")
         j = json.loads(summary.read_text())
         knee = ((j.get("steady_state") or {}).get("gait_cycle") or {}).get("stance_knee_mid_single_support_deg") or {}
         return {"status": j["status"], "steps": j.get("steps_completed", 0), "sim_time_s": j.get("sim_time"),
@@ -120,7 +120,11 @@ def main():
     walks = WALKS[a.walks]
     finished = {name: 0 for name in walks}
     most = {name: 0 for name in walks}
-    out = a.out.open("w") if a.out else None
+    # Sets go to a .partial file, renamed to --out when the search is done and removed on an error.
+    partial = a.out.with_name(a.out.name + ".partial") if a.out else None
+    if partial:
+        partial.parent.mkdir(parents=True, exist_ok=True)
+    out = partial.open("w") if partial else None
     with ThreadPoolExecutor(a.jobs) as pool:
         for i in range(a.sets):
             keys = {k: round(rng.uniform(lo, hi), 4) for k, (lo, hi) in ranges.items()}
@@ -128,7 +132,13 @@ def main():
                 keys["control.task_kd"] = round(2.0 * math.sqrt(keys["control.task_kp"]), 2)
             keys.update(fixed)
             sets = [f"{k}={v}" for k, v in keys.items()]
-            results = dict(zip(walks, pool.map(lambda w: walk(a.binary, w + sets), walks.values())))
+            try:
+                results = dict(zip(walks, pool.map(lambda w: walk(a.binary, w + sets), walks.values())))
+            except RuntimeError as e:
+                if out:
+                    out.close()
+                    partial.unlink()
+                fail(f"set {i} ({' '.join(sets)}): {e}")
             for name, r in results.items():
                 finished[name] += r["status"] == "finished"
                 most[name] = max(most[name], r["steps"])
@@ -139,6 +149,7 @@ def main():
                                           for n, r in results.items()), flush=True)
     if out:
         out.close()
+        partial.replace(a.out)
     print(f"{a.sets} sets; finished (most steps):")
     for name in walks:
         print(f"  {name:16s} {finished[name]:4d} ({most[name]})")
